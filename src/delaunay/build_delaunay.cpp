@@ -12,6 +12,7 @@
 #include "delaunay/insert.h"
 #include "delaunay/parallel_insert.h"
 #include "delaunay/spatial_sort.h"
+#include "memory/huge_pages.h"
 #include "tetmesh/error.h"
 
 namespace tetmesh::delaunay {
@@ -147,7 +148,9 @@ DelaunayResult build_delaunay(const double* points, std::size_t n, const BuildOp
   pick_first_tet(points, order);
   // Vertex k of the mesh under construction is input point order[k], copied so that the
   // points are contiguous in insertion order.
-  std::vector<double> sorted(3 * n);
+  std::vector<double> sorted;
+  memory::reserve_huge(sorted, 3 * n);
+  sorted.resize(3 * n);
   for (std::size_t k = 0; k < n; ++k)
     std::copy(points + 3 * static_cast<std::size_t>(order[k]),
               points + 3 * static_cast<std::size_t>(order[k]) + 3, sorted.begin() + 3 * k);
@@ -217,6 +220,7 @@ DelaunayResult build_delaunay(const double* points, std::size_t n, const BuildOp
   std::unique_ptr<std::uint32_t, void (*)(void*)> stamps(
       static_cast<std::uint32_t*>(std::calloc(capacity, sizeof(std::uint32_t))), std::free);
   if (!stamps) throw std::bad_alloc();
+  memory::advise_huge_pages(stamps.get(), capacity * sizeof(std::uint32_t));
   {
     Ownership sole;  // no part: the only inserter, on the shared stamp array
     sole.stamps = stamps.get();

@@ -4,6 +4,8 @@
 #include <cstddef>
 #include <thread>
 
+#include "memory/huge_pages.h"
+
 namespace tetmesh::delaunay {
 namespace {
 
@@ -41,7 +43,9 @@ void export_impl(const TetMesh& mesh, TetMesh* release, unsigned threads, std::v
     }
   });
   for (std::size_t b = 0; b < blocks; ++b) first_row[b + 1] += first_row[b];
-  std::vector<int> index(slots, -1);
+  std::vector<int> index;
+  memory::reserve_huge(index, slots);
+  index.assign(slots, -1);
   in_two(0, blocks, threads, [&](std::size_t b0, std::size_t b1) {
     for (std::size_t b = b0; b < b1; ++b) {
       int row = static_cast<int>(first_row[b]);
@@ -52,8 +56,8 @@ void export_impl(const TetMesh& mesh, TetMesh* release, unsigned threads, std::v
   const std::size_t count = first_row[blocks];
   tets.clear();
   neighbors.clear();
-  tets.reserve(4 * count);
-  neighbors.reserve(4 * count);
+  memory::reserve_huge(tets, 4 * count);
+  memory::reserve_huge(neighbors, 4 * count);
   for (std::size_t b = 0; b < blocks; ++b) {
     tets.resize(4 * first_row[b + 1]);
     neighbors.resize(4 * first_row[b + 1]);

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "delaunay/locate.h"
+#include "memory/huge_pages.h"
 
 namespace tetmesh::delaunay {
 namespace {
@@ -25,6 +26,7 @@ Inserter::Inserter(TetMesh& mesh, const Ownership& own) : mesh_(mesh), own_(own)
 void Inserter::prepare_stamps() {
   if (own_.part) return;  // the shared array covers every slot the cursor can hand out
   if (stamp_size_ < mesh_.num_slots()) {
+    memory::reserve_huge(own_stamps_, mesh_.num_slots() + mesh_.num_slots() / 2);
     own_stamps_.resize(mesh_.num_slots() + mesh_.num_slots() / 2, 0);
     stamp_ = own_stamps_.data();
     stamp_size_ = own_stamps_.size();

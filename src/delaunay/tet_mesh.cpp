@@ -5,6 +5,7 @@
 #include <limits>
 #include <thread>
 
+#include "memory/huge_pages.h"
 #include "tetmesh/error.h"
 
 namespace tetmesh::delaunay {
@@ -29,7 +30,7 @@ TetMesh::TetMesh(const double* points, std::size_t num_points)
     : points_(points), num_points_(num_points) {}
 
 TetMesh::Store::~Store() {
-  for (Record* c : chunk) delete[] c;
+  for (Record* c : chunk) memory::free_huge(c);
 }
 
 void TetMesh::allocate_chunk(std::size_t c) {
@@ -38,7 +39,8 @@ void TetMesh::allocate_chunk(std::size_t c) {
                 "the tetrahedralization needs more than " + std::to_string(kMaxTets) +
                     " tetrahedra, the limit of 32-bit face handles");
   }
-  if (!store_->chunk[c]) store_->chunk[c] = new Record[kChunk];
+  if (!store_->chunk[c])
+    store_->chunk[c] = static_cast<Record*>(memory::allocate_huge(kChunk * sizeof(Record)));
 }
 
 TetId TetMesh::new_tet() {
@@ -125,7 +127,7 @@ void TetMesh::reserve(std::size_t) {
 
 void TetMesh::release_below(std::size_t end) {
   for (std::size_t c = 0; c < kMaxChunks && (c + 1) * kChunk <= end; ++c) {
-    delete[] store_->chunk[c];
+    memory::free_huge(store_->chunk[c]);
     store_->chunk[c] = nullptr;
   }
 }

@@ -171,7 +171,7 @@ class TetMesh {
   // Records live in fixed chunks of 2^20 (32 MiB): growing never copies or touches memory ahead
   // of use, and the exporter can free the mesh chunk by chunk. Chunks this big are mapped
   // separately by common allocators (glibc: >= its largest mmap threshold), so freeing one
-  // returns its memory to the system at once.
+  // returns its memory to the system at once. They sit on huge pages (memory/huge_pages.h).
   static constexpr int kChunkBits = 20;
   static constexpr std::size_t kChunk = kChunkSize;
   static_assert(kChunk == std::size_t{1} << kChunkBits);
