@@ -1,14 +1,19 @@
 #include "delaunay/spatial_sort.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <memory>
 #include <thread>
 #include <utility>
+
+#include "memory/huge_pages.h"
 
 namespace tetmesh::delaunay {
 namespace {
 
 constexpr int kHilbertBits = 21;  // 3 * 21 = 63 bits of key
+constexpr int kKeyBits = 3 * kHilbertBits;
 
 // SplitMix64 (Steele, Lea, Flood 2014): tiny, fixed, good enough for shuffling.
 std::uint64_t next_random(std::uint64_t& state) {
@@ -18,36 +23,185 @@ std::uint64_t next_random(std::uint64_t& state) {
   return z ^ (z >> 31);
 }
 
-}  // namespace
+// ---- Hilbert key as a finite-state machine -------------------------------------------------
+//
+// J. Skilling, "Programming the Hilbert curve" (AIP Conf. Proc. 707, 2004) turns the axes into
+// the "transposed" Hilbert index level by level, most significant first. What level b does to
+// the bits below b is a signed permutation of the axes (swap the low bits of axis 0 and axis i,
+// or invert those of axis 0), and the final Gray-code step XORs every level with the parity of
+// the third transposed axis over the levels above it. So one level's 3 key bits depend only on
+// its 3 input bits and a state = (signed axis permutation, parity), and the key is a walk
+// through a small table. Skilling's loop branches on every input bit (60 unpredictable
+// branches a point); the table walk takes two levels a step and has no branches.
+struct Orientation {
+  std::array<std::uint8_t, 3> axis{0, 1, 2};  // transposed axis j reads input axis axis[j]
+  std::array<std::uint8_t, 3> flip{0, 0, 0};  // ... inverted when flip[j]
+  std::uint8_t parity = 0;                    // Gray-code parity of the levels above
+  bool operator==(const Orientation& o) const {
+    return axis == o.axis && flip == o.flip && parity == o.parity;
+  }
+};
 
-// J. Skilling, "Programming the Hilbert curve" (AIP Conf. Proc. 707, 2004): convert the axes to
-// the "transposed" Hilbert index in place, then interleave its bits, most significant first.
-std::uint64_t hilbert_key(std::uint32_t x, std::uint32_t y, std::uint32_t z, int bits) {
-  std::uint32_t X[3] = {x, y, z};
-  const std::uint32_t top = 1u << (bits - 1);
-  for (std::uint32_t q = top; q > 1; q >>= 1) {
-    const std::uint32_t low = q - 1;
-    for (int i = 0; i < 3; ++i) {
-      if (X[i] & q) {
-        X[0] ^= low;  // invert the low bits of the first axis
-      } else {
-        const std::uint32_t t = (X[0] ^ X[i]) & low;  // exchange low bits with the first axis
-        X[0] ^= t;
-        X[i] ^= t;
-      }
+// One level of Skilling's algorithm. `octant` = x << 2 | y << 1 | z (the level's input bits);
+// returns the level's 3 key bits and updates `s` for the levels below.
+unsigned hilbert_level(Orientation& s, unsigned octant) {
+  unsigned v[3];
+  for (int j = 0; j < 3; ++j) v[j] = ((octant >> (2 - s.axis[j])) & 1u) ^ s.flip[j];
+  for (int i = 0; i < 3; ++i) {
+    if (v[i]) {
+      s.flip[0] ^= 1;
+    } else {
+      std::swap(s.axis[0], s.axis[i]);
+      std::swap(s.flip[0], s.flip[i]);
     }
   }
-  X[1] ^= X[0];
-  X[2] ^= X[1];
-  std::uint32_t t = 0;
-  for (std::uint32_t q = top; q > 1; q >>= 1)
-    if (X[2] & q) t ^= q - 1;
-  for (auto& c : X) c ^= t;
+  const unsigned g0 = v[0], g1 = v[1] ^ v[0], g2 = v[2] ^ v[1] ^ v[0];  // Gray decode
+  const unsigned p = s.parity;
+  s.parity ^= static_cast<std::uint8_t>(g2);
+  return ((g0 ^ p) << 2) | ((g1 ^ p) << 1) | (g2 ^ p);
+}
 
+// Entries are (next state << 6) | key bits, so (entry & ~63) | next input bits indexes the
+// next step directly. States are numbered in the order they are first reached from state 0.
+struct HilbertTable {
+  std::array<std::uint16_t, 8> first;  // one level from the start state (odd level counts)
+  std::vector<std::uint16_t> pair;     // two levels: [state * 64 + (octant_hi << 3 | octant_lo)]
+};
+
+HilbertTable build_hilbert_table() {
+  std::vector<Orientation> states(1);
+  auto number = [&](const Orientation& s) {
+    for (std::size_t k = 0; k < states.size(); ++k)
+      if (states[k] == s) return static_cast<unsigned>(k);
+    states.push_back(s);
+    return static_cast<unsigned>(states.size() - 1);
+  };
+  HilbertTable t;
+  for (unsigned o = 0; o < 8; ++o) {
+    Orientation s;
+    const unsigned digit = hilbert_level(s, o);
+    t.first[o] = static_cast<std::uint16_t>(number(s) << 6 | digit);
+  }
+  for (std::size_t k = 0; k < states.size(); ++k) {  // grows while new states appear
+    t.pair.resize(64 * (k + 1));
+    for (unsigned o = 0; o < 64; ++o) {
+      Orientation s = states[k];
+      const unsigned hi = hilbert_level(s, o >> 3);
+      const unsigned lo = hilbert_level(s, o & 7u);
+      const unsigned next = number(s);
+      t.pair[64 * k + o] = static_cast<std::uint16_t>(next << 6 | hi << 3 | lo);
+    }
+  }
+  return t;
+}
+
+const HilbertTable& hilbert_table() {
+  static const HilbertTable table = build_hilbert_table();
+  return table;
+}
+
+// Spreads the low 21 bits of v to bits 0, 3, 6, ... (the usual "magic bits" interleave).
+std::uint64_t spread_bits(std::uint32_t v) {
+  std::uint64_t x = v & 0x1FFFFFu;
+  x = (x | x << 32) & 0x001F00000000FFFFull;
+  x = (x | x << 16) & 0x001F0000FF0000FFull;
+  x = (x | x << 8) & 0x100F00F00F00F00Full;
+  x = (x | x << 4) & 0x10C30C30C30C30C3ull;
+  x = (x | x << 2) & 0x1249249249249249ull;
+  return x;
+}
+
+std::uint64_t table_key(const HilbertTable& t, std::uint32_t x, std::uint32_t y,
+                        std::uint32_t z, int bits) {
+  const std::uint64_t m = spread_bits(x) << 2 | spread_bits(y) << 1 | spread_bits(z);
   std::uint64_t key = 0;
-  for (int b = bits - 1; b >= 0; --b)
-    for (int i = 0; i < 3; ++i) key = (key << 1) | ((X[i] >> b) & 1u);
+  unsigned entry = 0;  // state 0, no key bits
+  int b = bits;
+  if (b & 1) {
+    --b;
+    entry = t.first[(m >> (3 * b)) & 7u];
+    key = entry & 7u;
+  }
+  while (b > 0) {
+    b -= 2;
+    entry = t.pair[(entry & ~63u) | ((m >> (3 * b)) & 63u)];
+    key = key << 6 | (entry & 63u);
+  }
   return key;
+}
+
+// ---- Sorting the rounds ---------------------------------------------------------------------
+
+struct Keyed {
+  std::uint64_t key;
+  std::uint32_t point;
+};
+
+// Buffers of a run on huge pages: they are written once, at random, so 4 KiB page faults
+// would dominate (huge_pages.h).
+template <class T>
+struct HugeArray {
+  explicit HugeArray(std::size_t n)
+      : data(static_cast<T*>(memory::allocate_huge(std::max<std::size_t>(n, 1) * sizeof(T)))) {}
+  ~HugeArray() { memory::free_huge(data); }
+  HugeArray(const HugeArray&) = delete;
+  HugeArray& operator=(const HugeArray&) = delete;
+  T* data;
+};
+
+constexpr std::size_t kInsertionSortMax = 32;
+constexpr int kDigitBits = 8;
+
+// Sorts a[0, n) by key, stably, knowing that the keys agree above bit `bits` (the bucket they
+// came from). Stable all the way, so equal keys stay in point order: the result is the
+// (key, point) order whatever the bucket sizes. `tmp` has room for n entries.
+void sort_bucket(Keyed* a, std::size_t n, int bits, Keyed* tmp) {
+  if (n <= kInsertionSortMax) {
+    for (std::size_t i = 1; i < n; ++i) {
+      const Keyed x = a[i];
+      std::size_t j = i;
+      for (; j > 0 && a[j - 1].key > x.key; --j) a[j] = a[j - 1];
+      a[j] = x;
+    }
+    return;
+  }
+  // Big bucket (clustered points): one more MSD radix digit, skipped while it is constant.
+  while (bits > 0) {
+    const int shift = std::max(0, bits - kDigitBits);
+    const std::uint64_t mask = (std::uint64_t{1} << (bits - shift)) - 1;
+    std::size_t count[(1 << kDigitBits) + 1] = {};
+    for (std::size_t i = 0; i < n; ++i) ++count[((a[i].key >> shift) & mask) + 1];
+    bits = shift;
+    if (std::find(count + 1, count + mask + 2, n) != count + mask + 2) continue;
+    for (std::size_t d = 1; d <= mask + 1; ++d) count[d] += count[d - 1];
+    std::size_t next[(1 << kDigitBits) + 1];
+    std::copy(count, count + mask + 2, next);
+    for (std::size_t i = 0; i < n; ++i) tmp[next[(a[i].key >> shift) & mask]++] = a[i];
+    std::copy(tmp, tmp + n, a);
+    for (std::size_t d = 0; d <= mask; ++d)
+      sort_bucket(a + count[d], count[d + 1] - count[d], bits, tmp);
+    return;
+  }
+  // All keys equal: already in point order.
+}
+
+// Runs f(0) and f(1), on two threads when `two`.
+template <class F>
+void run_halves(bool two, F&& f) {
+  if (!two) {
+    f(0);
+    f(1);
+    return;
+  }
+  std::thread other([&] { f(1); });
+  f(0);
+  other.join();
+}
+
+}  // namespace
+
+std::uint64_t hilbert_key(std::uint32_t x, std::uint32_t y, std::uint32_t z, int bits) {
+  return table_key(hilbert_table(), x, y, z, bits);
 }
 
 std::vector<std::size_t> brio_rounds(std::size_t n, std::size_t min_round) {
@@ -64,69 +218,129 @@ std::vector<std::size_t> brio_rounds(std::size_t n, std::size_t min_round) {
   return starts;
 }
 
+// Every round is sorted by (key, point index), as a std::sort of (key, index) pairs would, but
+// in linear time: each point goes, in index order, to a bucket named by its round and the top
+// bits of its key (about 4 points a bucket), and each bucket is then sorted stably by key. Every
+// step is stable and the buckets are independent, so the result is the same on one thread or
+// two. Keys are computed in input order (sequential reads of the points).
 std::vector<std::uint32_t> brio_order(const double* points, std::size_t n, std::size_t min_round,
                                       std::uint64_t seed, std::vector<std::uint64_t>* point_keys,
                                       unsigned threads) {
-  std::vector<std::uint32_t> order(n);
-  for (std::size_t i = 0; i < n; ++i) order[i] = static_cast<std::uint32_t>(i);
-  if (n == 0) return order;
-
-  // Fisher-Yates with our own generator.
-  std::uint64_t state = seed;
-  for (std::size_t i = n - 1; i > 0; --i) {
-    const std::size_t j = static_cast<std::size_t>(next_random(state) % (i + 1));
-    std::swap(order[i], order[j]);
+  std::vector<std::uint32_t> order;
+  memory::reserve_huge(order, n);
+  order.resize(n);
+  if (n == 0) {
+    if (point_keys) point_keys->clear();
+    return order;
   }
+  const bool two = threads >= 2 && n >= 65536;  // below that a thread costs more than it saves
+  const std::vector<std::size_t> starts = brio_rounds(n, min_round);
+  const std::size_t rounds = starts.size() - 1;
 
-  // One cubic grid over the bounding box (same scale on every axis keeps the curve isotropic).
-  double lo[3], hi[3];
-  for (int a = 0; a < 3; ++a) lo[a] = hi[a] = points[a];
-  for (std::size_t i = 0; i < n; ++i)
-    for (int a = 0; a < 3; ++a) {
-      lo[a] = std::min(lo[a], points[3 * i + a]);
-      hi[a] = std::max(hi[a], points[3 * i + a]);
+  std::vector<std::uint64_t> own_keys;
+  std::vector<std::uint64_t>& keys = point_keys ? *point_keys : own_keys;
+  memory::reserve_huge(keys, n);
+  keys.resize(n);
+  std::unique_ptr<std::uint8_t[]> round_of(new std::uint8_t[n]);  // by point
+
+  // Thread 0 shuffles (Fisher-Yates with our own generator) and notes each point's round;
+  // thread 1 meanwhile finds one cubic grid over the bounding box (same scale on every axis
+  // keeps the curve isotropic) and computes the keys.
+  auto shuffle = [&] {
+    for (std::size_t i = 0; i < n; ++i) order[i] = static_cast<std::uint32_t>(i);
+    std::uint64_t state = seed;
+    for (std::size_t i = n - 1; i > 0; --i) {
+      const std::size_t j = static_cast<std::size_t>(next_random(state) % (i + 1));
+      std::swap(order[i], order[j]);
     }
-  const double extent = std::max({hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]});
-  const double cells = static_cast<double>((1u << kHilbertBits) - 1);
-  const double scale = extent > 0 && std::isfinite(extent) ? cells / extent : 0.0;
-
-  std::vector<std::pair<std::uint64_t, std::uint32_t>> keyed(n);
-  auto make_keys = [&](std::size_t begin, std::size_t end) {
-    for (std::size_t i = begin; i < end; ++i) {
-      const std::uint32_t p = order[i];
+    for (std::size_t r = 0; r < rounds; ++r)
+      for (std::size_t i = starts[r]; i < starts[r + 1]; ++i)
+        round_of[order[i]] = static_cast<std::uint8_t>(r);
+  };
+  auto make_keys = [&] {
+    double lo[3], hi[3];
+    for (int a = 0; a < 3; ++a) lo[a] = hi[a] = points[a];
+    for (std::size_t i = 0; i < n; ++i)
+      for (int a = 0; a < 3; ++a) {
+        lo[a] = std::min(lo[a], points[3 * i + a]);
+        hi[a] = std::max(hi[a], points[3 * i + a]);
+      }
+    const double extent = std::max({hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]});
+    const double cells = static_cast<double>((1u << kHilbertBits) - 1);
+    const double scale = extent > 0 && std::isfinite(extent) ? cells / extent : 0.0;
+    const HilbertTable& table = hilbert_table();
+    for (std::size_t i = 0; i < n; ++i) {
       std::uint32_t g[3];
       for (int a = 0; a < 3; ++a) {
-        const double c = std::clamp((points[3 * p + a] - lo[a]) * scale, 0.0, cells);
+        const double c = std::clamp((points[3 * i + a] - lo[a]) * scale, 0.0, cells);
         g[a] = static_cast<std::uint32_t>(c);
       }
-      keyed[i] = {hilbert_key(g[0], g[1], g[2], kHilbertBits), p};
+      keys[i] = table_key(table, g[0], g[1], g[2], kHilbertBits);
     }
   };
-  const std::vector<std::size_t> starts = brio_rounds(n, min_round);
-  // Ties (same cell) broken by point index, so the order never depends on std::sort.
-  auto sort_rounds = [&](std::size_t first, std::size_t last) {
-    for (std::size_t r = first; r < last; ++r)
-      std::sort(keyed.begin() + starts[r], keyed.begin() + starts[r + 1]);
+  run_halves(two, [&](int half) { half == 0 ? shuffle() : make_keys(); });
+
+  // Round r gets 2^bucket_bits[r] buckets, one per value of the key's top bits.
+  std::vector<int> bucket_bits(rounds);
+  std::vector<std::size_t> first_bucket(rounds + 1, 0);
+  for (std::size_t r = 0; r < rounds; ++r) {
+    int b = 0;
+    while (b < 20 && (std::size_t{4} << b) < starts[r + 1] - starts[r]) ++b;
+    bucket_bits[r] = b;
+    first_bucket[r + 1] = first_bucket[r] + (std::size_t{1} << b);
+  }
+  const std::size_t buckets = first_bucket[rounds];
+  auto bucket_of = [&](std::size_t p) {
+    const std::size_t r = round_of[p];
+    return first_bucket[r] + static_cast<std::size_t>(keys[p] >> (kKeyBits - bucket_bits[r]));
   };
-  const std::size_t rounds = starts.size() - 1;
-  if (threads >= 2 && rounds >= 2) {
-    // The last round is half the points: it gets one thread, all the others the second.
-    std::thread other([&] {
-      make_keys(starts[rounds - 1], n);
-      sort_rounds(rounds - 1, rounds);
-    });
-    make_keys(0, starts[rounds - 1]);
-    sort_rounds(0, rounds - 1);
-    other.join();
-  } else {
-    make_keys(0, n);
-    sort_rounds(0, rounds);
+
+  // Counting sort of the points (in index order) by bucket; each half counts its own points
+  // and writes them after the first half's, so the result does not depend on the split.
+  const std::size_t mid = n / 2;
+  std::vector<std::uint32_t> count[2] = {std::vector<std::uint32_t>(buckets + 1, 0),
+                                         std::vector<std::uint32_t>(buckets + 1, 0)};
+  run_halves(two, [&](int h) {
+    std::uint32_t* c = count[h].data();
+    for (std::size_t p = h ? mid : 0, end = h ? n : mid; p < end; ++p) ++c[bucket_of(p)];
+  });
+  std::vector<std::size_t> bucket_start(buckets + 1);
+  std::size_t sum = 0;
+  for (std::size_t b = 0; b < buckets; ++b) {
+    const std::uint32_t c0 = count[0][b], c1 = count[1][b];
+    bucket_start[b] = sum;
+    count[0][b] = static_cast<std::uint32_t>(sum);  // now where each half writes next
+    count[1][b] = static_cast<std::uint32_t>(sum + c0);
+    sum += c0 + c1;
   }
-  if (point_keys) {
-    point_keys->resize(n);
-    for (const auto& [key, p] : keyed) (*point_keys)[p] = key;
-  }
-  for (std::size_t i = 0; i < n; ++i) order[i] = keyed[i].second;
+  bucket_start[buckets] = n;
+  HugeArray<Keyed> sorted(n);
+  run_halves(two, [&](int h) {
+    std::uint32_t* next = count[h].data();
+    for (std::size_t p = h ? mid : 0, end = h ? n : mid; p < end; ++p)
+      sorted.data[next[bucket_of(p)]++] = {keys[p], static_cast<std::uint32_t>(p)};
+  });
+  std::vector<std::uint32_t>().swap(count[0]);
+  std::vector<std::uint32_t>().swap(count[1]);
+
+  // Each bucket on its own; the halves split the buckets near the middle point.
+  const std::size_t split_bucket = static_cast<std::size_t>(
+      std::lower_bound(bucket_start.begin(), bucket_start.end(), mid) - bucket_start.begin());
+  run_halves(two, [&](int h) {
+    const std::size_t b_begin = h ? split_bucket : 0, b_end = h ? buckets : split_bucket;
+    std::size_t largest = 0;
+    for (std::size_t b = b_begin; b < b_end; ++b)
+      largest = std::max(largest, bucket_start[b + 1] - bucket_start[b]);
+    std::vector<Keyed> tmp(largest > kInsertionSortMax ? largest : 0);
+    std::size_t r = 0;
+    for (std::size_t b = b_begin; b < b_end; ++b) {
+      while (first_bucket[r + 1] <= b) ++r;
+      sort_bucket(sorted.data + bucket_start[b], bucket_start[b + 1] - bucket_start[b],
+                  kKeyBits - bucket_bits[r], tmp.data());
+    }
+    for (std::size_t i = bucket_start[b_begin]; i < bucket_start[b_end]; ++i)
+      order[i] = sorted.data[i].point;
+  });
   return order;
 }
 
