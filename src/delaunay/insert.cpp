@@ -51,12 +51,13 @@ bool Inserter::in_conflict(TetId t, const double* p) const {
 
 int Inserter::local_id(VertexId v) {
   const std::size_t slot = static_cast<std::size_t>(v + 1);
-  if (vertex_stamp_[slot] != in_stamp_) {
-    vertex_stamp_[slot] = in_stamp_;
-    vertex_local_[slot] = static_cast<std::uint8_t>(num_local_ < 255 ? num_local_ : 255);
+  VertexMark& mark = vertex_mark_[slot];
+  if (mark.stamp != in_stamp_) {
+    mark.stamp = in_stamp_;
+    mark.local = static_cast<std::uint32_t>(num_local_ < 255 ? num_local_ : 255);
     ++num_local_;
   }
-  return vertex_local_[slot];
+  return static_cast<int>(mark.local);
 }
 
 bool Inserter::grow_cavity(TetId first, VertexId v) {
@@ -84,6 +85,15 @@ bool Inserter::grow_cavity(TetId first, VertexId v) {
           }
           stamp_[n] = in;
           cavity_.push_back(n);
+          // n's neighbours are tested when n leaves the queue: fetch them meanwhile (the
+          // record of the tet tested is the main cache miss of the search).
+          for (int g = 0; g < 4; ++g) {
+            const TetId next = tet_of(mesh_.neighbor(n, g));
+            mesh_.prefetch(next);
+#if defined(__GNUC__)
+            __builtin_prefetch(stamp_ + next);
+#endif
+          }
           continue;
         }
         stamp_[n] = out;
@@ -202,9 +212,9 @@ TetId Inserter::fill_cavity() {
 
 InsertResult Inserter::insert(VertexId v, TetId start) {
   prepare_stamps();
-  if (vertex_stamp_.empty()) {
-    vertex_stamp_.assign(mesh_.num_points() + 1, 0);
-    vertex_local_.assign(mesh_.num_points() + 1, 0);
+  if (vertex_mark_.empty()) {
+    memory::reserve_huge(vertex_mark_, mesh_.num_points() + 1);
+    vertex_mark_.resize(mesh_.num_points() + 1);
     edge_slots_.assign(kMaxLocal * kMaxLocal, kNoFace);
   }
   const double* p = mesh_.point(v);
@@ -221,7 +231,7 @@ InsertResult Inserter::insert(VertexId v, TetId start) {
     // Owned stamps start far below the limit (parallel_insert.cpp), so only the sole inserter
     // ever gets here and may clear the array.
     std::fill(stamp_, stamp_ + stamp_size_, 0u);
-    std::fill(vertex_stamp_.begin(), vertex_stamp_.end(), 0u);
+    std::fill(vertex_mark_.begin(), vertex_mark_.end(), VertexMark{});
     in_stamp_ = 2;
   }
   if (own_.part) {

@@ -101,9 +101,12 @@ class Inserter {
   std::vector<TetId> cavity_;
   std::vector<BoundaryFace> boundary_;
   // Local numbers of the current cavity's boundary vertices (index v + 1, so the ghost fits):
-  // valid when vertex_stamp_ holds in_stamp_.
-  std::vector<std::uint32_t> vertex_stamp_;
-  std::vector<std::uint8_t> vertex_local_;
+  // valid when stamp holds in_stamp_. One array, so a lookup is one cache line.
+  struct VertexMark {
+    std::uint32_t stamp = 0;
+    std::uint32_t local = 0;
+  };
+  std::vector<VertexMark> vertex_mark_;
   int num_local_ = 0;
   std::size_t large_cavities_ = 0;
   // edge_slots_[a * kMaxLocal + b]: the new face holding directed boundary edge a->b, waiting

@@ -107,6 +107,14 @@ class TetMesh {
   const VertexId* vertices(TetId t) const { return rec(static_cast<std::size_t>(t)).v; }
   VertexId* vertices(TetId t) { return rec(static_cast<std::size_t>(t)).v; }
   FaceHandle neighbor(TetId t, int f) const { return rec(static_cast<std::size_t>(t)).n[f]; }
+  // A hint that tet t will be read soon (its record is then fetched while other work goes on).
+  void prefetch(TetId t) const {
+#if defined(__GNUC__)
+    __builtin_prefetch(&rec(static_cast<std::size_t>(t)));
+#else
+    (void)t;
+#endif
+  }
   FaceHandle neighbor(FaceHandle h) const { return slot(h); }
   void set_neighbor(FaceHandle h, FaceHandle across) { slot(h) = across; }
   void link(FaceHandle a, FaceHandle b) {
