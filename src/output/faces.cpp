@@ -2,6 +2,8 @@
 
 #include <cstddef>
 
+#include "memory/huge_pages.h"
+
 namespace tetmesh::output {
 
 void build_faces(const std::vector<int>& tets, const std::vector<int>& neighbors, bool all_faces,
@@ -9,6 +11,12 @@ void build_faces(const std::vector<int>& tets, const std::vector<int>& neighbors
   trifaces.clear();
   markers.clear();
   const std::size_t n = tets.size() / 4;
+  std::size_t boundary_faces = 0;
+  for (int across : neighbors) boundary_faces += across < 0 ? 1 : 0;
+  // Every interior face is shared by two tets.
+  const std::size_t count = all_faces ? (4 * n + boundary_faces) / 2 : boundary_faces;
+  memory::reserve_huge(trifaces, 3 * count);
+  memory::reserve_huge(markers, count);
   for (std::size_t t = 0; t < n; ++t) {
     for (int f = 0; f < 4; ++f) {
       const int across = neighbors[4 * t + f];
