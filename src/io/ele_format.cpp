@@ -2,6 +2,7 @@
 // "<i> <corner 1> ... <corner 4 or 10> [attributes]".
 #include <vector>
 
+#include "io/file_text.h"
 #include "io/format_checks.h"
 #include "io/node_list.h"
 #include "io/text_writer.h"
@@ -45,7 +46,9 @@ void parse_ele(std::string_view text, const std::string& name, MeshData& m) {
   m.tet_attributes = std::move(attributes);
 }
 
-void read_ele(const std::string& path, MeshData& m) { parse_ele(read_file(path), path, m); }
+void read_ele(const std::string& path, MeshData& m) {
+  parse_ele(detail::FileText(path).view(), path, m);
+}
 
 namespace {
 constexpr std::size_t kLineSlack = detail::kMaxIntChars + 8;  // the number column and '\n'

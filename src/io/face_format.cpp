@@ -1,5 +1,6 @@
 // .face files (manual 4.1.5): "<#faces> [markers 0|1]", then "<i> <a> <b> <c> [marker]".
 // Columns after those (TetGen 1.5's -nn adjacent tetrahedra) are ignored.
+#include "io/file_text.h"
 #include "io/format_checks.h"
 #include "io/node_list.h"
 #include "io/text_writer.h"
@@ -37,7 +38,9 @@ void parse_face(std::string_view text, const std::string& name, MeshData& m) {
   m.triface_markers = std::move(markers);
 }
 
-void read_face(const std::string& path, MeshData& m) { parse_face(read_file(path), path, m); }
+void read_face(const std::string& path, MeshData& m) {
+  parse_face(detail::FileText(path).view(), path, m);
+}
 
 void write_face(const std::string& path, const MeshData& m, const WriteOptions& w) {
   if (m.trifaces.size() % 3 != 0 ||

@@ -1,4 +1,5 @@
 // .node files (manual 4.1.1) and -i point files, which use the same format.
+#include "io/file_text.h"
 #include "io/format_checks.h"
 #include "io/node_list.h"
 #include "io/text_writer.h"
@@ -9,7 +10,7 @@ namespace tetmesh::io {
 
 void parse_node(std::string_view text, const std::string& name, MeshData& m) {
   TextReader r(text, name);
-  detail::NodeList list = detail::read_node_list(r);
+  detail::NodeList list = detail::read_node_list(r, /*rest_is_points=*/true);
   detail::expect_end_of_text(r, "the points the header declares");
   m.points = std::move(list.points);
   m.num_point_attributes = list.num_attributes;
@@ -20,7 +21,7 @@ void parse_node(std::string_view text, const std::string& name, MeshData& m) {
 
 void parse_add_node(std::string_view text, const std::string& name, MeshData& m) {
   TextReader r(text, name);
-  detail::NodeList list = detail::read_node_list(r);
+  detail::NodeList list = detail::read_node_list(r, /*rest_is_points=*/true);
   detail::expect_end_of_text(r, "the points the header declares");
   // Markers of inserted points carry no meaning for -i; numbering is the file's own.
   m.add_points = std::move(list.points);
@@ -28,10 +29,12 @@ void parse_add_node(std::string_view text, const std::string& name, MeshData& m)
   m.add_point_attributes = std::move(list.attributes);
 }
 
-void read_node(const std::string& path, MeshData& m) { parse_node(read_file(path), path, m); }
+void read_node(const std::string& path, MeshData& m) {
+  parse_node(detail::FileText(path).view(), path, m);
+}
 
 void read_add_node(const std::string& path, MeshData& m) {
-  parse_add_node(read_file(path), path, m);
+  parse_add_node(detail::FileText(path).view(), path, m);
 }
 
 void write_node(const std::string& path, const MeshData& m, const WriteOptions& w) {

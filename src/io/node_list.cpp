@@ -5,13 +5,47 @@
 #include <vector>
 
 #include "io/format_checks.h"
+#include "io/point_lines_scan.h"
+#include "memory/huge_pages.h"
 #include "io/write_text_file.h"
 #include "io/text_writer.h"
 #include "tetmesh/error.h"
 
 namespace tetmesh::io::detail {
 
-NodeList read_node_list(TextReader& r) {
+namespace {
+
+// Points from the whole rest of the text by the fast scan, when it gives exactly what the
+// TextReader loop would: `count` consecutive points numbered from 0 or 1.
+bool scan_rest(TextReader& r, int count, NodeList& list, bool has_markers) {
+  ScannedPoints lines;
+  lines.points = std::move(list.points);
+  lines.attributes = std::move(list.attributes);
+  lines.markers = std::move(list.markers);
+  const bool scanned =
+      format_on_two_threads(static_cast<std::size_t>(count))
+          ? scan_point_lines_parallel(r.rest(), list.num_attributes, has_markers, lines)
+          : scan_point_lines(r.rest(), list.num_attributes, has_markers, lines);
+  const bool same = scanned && lines.count == static_cast<std::size_t>(count) &&
+                    (lines.first_number == 0 || lines.first_number == 1);
+  list.points = std::move(lines.points);
+  list.attributes = std::move(lines.attributes);
+  list.markers = std::move(lines.markers);
+  if (!same) {
+    // The TextReader loop reads them again from the start and names the problem.
+    list.points.clear();
+    list.attributes.clear();
+    list.markers.clear();
+    return false;
+  }
+  list.first_number = static_cast<int>(lines.first_number);
+  r.skip_rest();
+  return true;
+}
+
+}  // namespace
+
+NodeList read_node_list(TextReader& r, bool rest_is_points) {
   if (!r.next_record()) r.fail("unexpected end of file: expected the point-list header");
   NodeList list;
   int count = take_count(r, "point count");
@@ -25,11 +59,13 @@ NodeList read_node_list(TextReader& r) {
   bool has_markers = take_flag(r, "boundary-marker flag");
   expect_record_end(r, "the point-list header");
 
-  // A point line holds at least 4 numbers and 4 separators.
+  // A point line holds at least 4 numbers and 4 separators. Big lists go on huge pages
+  // (memory/huge_pages.h): fewer page faults while they fill.
   std::size_t room = bounded_count(static_cast<std::size_t>(count), r, 8);
-  list.points.reserve(room * 3);
-  list.attributes.reserve(bounded_count(room * list.num_attributes, r, 2));
-  if (has_markers) list.markers.reserve(room);
+  memory::reserve_huge(list.points, room * 3);
+  memory::reserve_huge(list.attributes, bounded_count(room * list.num_attributes, r, 2));
+  if (has_markers) memory::reserve_huge(list.markers, room);
+  if (rest_is_points && count > 0 && scan_rest(r, count, list, has_markers)) return list;
 
   ItemNumbering numbering("point");
   for (int i = 0; i < count; ++i) {
@@ -38,7 +74,7 @@ NodeList read_node_list(TextReader& r) {
     for (int k = 0; k < list.num_attributes; ++k)
       list.attributes.push_back(r.take_double("point attribute"));
     if (has_markers) list.markers.push_back(r.take_int("point boundary marker"));
-    expect_record_end(r, "point " + std::to_string(numbering.first() + i));
+    if (!r.at_record_end()) expect_record_end(r, "point " + std::to_string(numbering.first() + i));
   }
   list.first_number = numbering.first();
   return list;

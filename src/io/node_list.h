@@ -21,8 +21,10 @@ struct NodeList {
   std::vector<int> markers;  // empty when the header declares no markers
 };
 
-// Reads the header (the next record) and the point lines after it.
-NodeList read_node_list(TextReader& r);
+// Reads the header (the next record) and the point lines after it. `rest_is_points` says that
+// nothing but the point lines follows the header (a .node file): big lists are then scanned
+// on two threads by scan_point_lines, and read by TextReader only when that scan fails.
+NodeList read_node_list(TextReader& r, bool rest_is_points = false);
 
 // Appends the header and point lines in TetGen's layout, numbering from w.first_number.
 // `path` names the output in errors about inconsistent array sizes.

@@ -42,6 +42,13 @@ class TextReader {
   const std::string& name() const { return name_; }
   // Bytes not consumed yet (for readers that size allocations from the file, not the header).
   std::size_t remaining_bytes() const { return text_.size() - pos_; }
+  // The unread text, for a reader that scans it by other means (see point_lines_scan.h), and
+  // the move past all of it once that succeeded.
+  std::string_view rest() const { return text_.substr(pos_); }
+  void skip_rest() {
+    pos_ = text_.size();
+    in_record_ = false;
+  }
 
   [[noreturn]] void fail(const std::string& message) const;
 

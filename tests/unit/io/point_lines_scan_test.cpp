@@ -1,0 +1,139 @@
+// The fast point-line scan under big .node reads: wherever it succeeds it must give exactly
+// what the TextReader loop gives, and wherever it refuses, the TextReader loop must still name
+// the problem with the right line, also in the half the second thread scanned.
+#include "io/point_lines_scan.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <string>
+
+#include "io/node_list.h"
+#include "io/text_reader.h"
+#include "io/text_writer.h"
+#include "tetgen_format_test_util.h"
+#include "unit/delaunay/point_sets.h"
+
+namespace tetmesh::io::test {
+namespace {
+
+// A .node text of n points with a bit of everything the format allows between them.
+std::string node_text(std::size_t n, int num_attributes, bool markers, std::uint64_t seed) {
+  ::tetmesh::testing::Random r(seed);
+  std::string t = "# header comment\n" + std::to_string(n) + " 3 " +
+                  std::to_string(num_attributes) + " " + (markers ? "1" : "0") + "\n";
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::uint64_t pick = r.next() % 16;
+    if (pick == 0) t += "# a comment line\n";
+    if (pick == 1) t += "\n  \t\n";
+    t += std::to_string(i + 1);
+    for (int k = 0; k < 3 + num_attributes; ++k) {
+      const double x = (static_cast<double>(r.next() % 2000001) - 1e6) * 1e-3 / 7.0;
+      t += (pick == 2 ? "\t" : "  ") + format_double(k == 1 && pick == 3 ? -1e-300 * x : x);
+    }
+    if (markers) t += " " + std::to_string(static_cast<int>(r.next() % 5) - 2);
+    if (pick == 4) t += "   # trailing comment";
+    t += pick == 5 ? "\r\n" : "\n";
+  }
+  return t;
+}
+
+// The reference: every point through TextReader (the list is read as part 1 of a .poly).
+detail::NodeList read_slowly(const std::string& text) {
+  TextReader r(text, "ref.node");
+  return detail::read_node_list(r, /*rest_is_points=*/false);
+}
+
+void expect_same_list(const detail::NodeList& a, const detail::NodeList& b) {
+  EXPECT_EQ(a.first_number, b.first_number);
+  EXPECT_EQ(a.points, b.points);
+  EXPECT_EQ(a.num_attributes, b.num_attributes);
+  EXPECT_EQ(a.attributes, b.attributes);
+  EXPECT_EQ(a.markers, b.markers);
+}
+
+TEST(PointLinesScan, SameListsAsTheTextReaderOnOneAndTwoThreads) {
+  // 120 000 points are read on two threads (>= 100 000 on two cores), 5 000 on one.
+  for (std::size_t n : {std::size_t{1}, std::size_t{5000}, std::size_t{120000}}) {
+    for (int na : {0, 2}) {
+      for (bool markers : {false, true}) {
+        const std::string text = node_text(n, na, markers, n + na + markers);
+        TextReader r(text, "fast.node");
+        const detail::NodeList fast = detail::read_node_list(r, /*rest_is_points=*/true);
+        EXPECT_TRUE(r.at_end());
+        expect_same_list(fast, read_slowly(text));
+        EXPECT_EQ(fast.points.size(), 3 * n);
+      }
+    }
+  }
+}
+
+TEST(PointLinesScan, ScansBothHalvesAndJoinsThemInOrder) {
+  const std::string text = node_text(3000, 1, true, 9);
+  const std::string body = text.substr(text.find('\n', text.find("3000 3")) + 1);
+  detail::ScannedPoints one, two;
+  ASSERT_TRUE(detail::scan_point_lines(body, 1, true, one));
+  ASSERT_TRUE(detail::scan_point_lines_parallel(body, 1, true, two));
+  EXPECT_EQ(one.count, 3000u);
+  EXPECT_EQ(two.count, 3000u);
+  EXPECT_EQ(one.first_number, 1);
+  EXPECT_EQ(two.first_number, 1);
+  EXPECT_EQ(one.points, two.points);
+  EXPECT_EQ(one.attributes, two.attributes);
+  EXPECT_EQ(one.markers, two.markers);
+}
+
+TEST(PointLinesScan, HalvesThatDoNotNumberOnAreRefused) {
+  // Each half is consecutive by itself; together they skip from 2 to 5.
+  const std::string body = "1 0 0 0\n2 0 0 1\n5 1 0 0\n6 1 1 1\n";
+  detail::ScannedPoints one, two;
+  EXPECT_FALSE(detail::scan_point_lines(body, 0, false, one));
+  EXPECT_FALSE(detail::scan_point_lines_parallel(body, 0, false, two));
+}
+
+TEST(PointLinesScan, RefusesWhatTheTextReaderReadsDifferentlyOrRejects) {
+  for (const char* line : {"1 +1 2 3\n", "1.0 1 2 3\n", "1 1 2 3 4\n", "1 1 2\n", "1 1x 2 3\n",
+                           "1 1 2 inf\n", "1 1 2 nan\n", "1 1e999 2 3\n", "3000000000 1 2 3\n",
+                           "1 1 2 3#\n2 0x1 2 3\n", "1 1,5 2 3\n"}) {
+    detail::ScannedPoints p;
+    EXPECT_FALSE(detail::scan_point_lines(line, 0, false, p)) << line;
+  }
+  // Accepted as they are: the TextReader reads them the same way.
+  for (const char* line : {"1 1 2 3#x\n", "1 1 2 3", "1\t-0 2e-3 .5\r\n", "\n\n1 1 2 3\n\n"}) {
+    detail::ScannedPoints p;
+    EXPECT_TRUE(detail::scan_point_lines(line, 0, false, p)) << line;
+    EXPECT_EQ(p.count, 1u) << line;
+  }
+}
+
+TEST(PointLinesScan, ValuesTheScanRefusesStillReadThroughTheTextReader) {
+  // '+' signs and "2.0" as a point number are fine for TetGen-format readers.
+  MeshData m;
+  parse_node("2 3 0 1\n1 +1 2 3 1.0\n2.0 4 5 6 0\n", "plus.node", m);
+  EXPECT_EQ(m.points, (std::vector<double>{1, 2, 3, 4, 5, 6}));
+  EXPECT_EQ(m.point_markers, (std::vector<int>{1, 0}));
+}
+
+TEST(PointLinesScan, ErrorsInTheSecondHalfNameTheirLine) {
+  const std::size_t n = 150000;
+  const std::string good = node_text(n, 0, false, 4);
+  // Break a line in the last quarter: a bad coordinate, then a number out of sequence.
+  const std::size_t at = good.find("\n130000");
+  ASSERT_NE(at, std::string::npos);
+  const int line = 1 + static_cast<int>(std::count(good.begin(), good.begin() + at + 1, '\n'));
+  std::string bad = good;
+  bad.insert(at + 8, "q");
+  expect_input_error(parse_node, bad, "big.node",
+                     {"big.node:" + std::to_string(line) + ":", "coordinate"});
+  std::string skipped = good;
+  skipped.replace(at + 1, 6, "130001");
+  expect_input_error(parse_node, skipped, "big.node",
+                     {"big.node:" + std::to_string(line) + ":", "out of sequence"});
+  expect_input_error(parse_node, good + "150001 0 0 0\n", "big.node",
+                     {"unexpected data after the points"});
+  expect_input_error(parse_node, good.substr(0, good.rfind("\n149999") + 1), "big.node",
+                     {"unexpected end of file", "of 150000 points read"});
+}
+
+}  // namespace
+}  // namespace tetmesh::io::test
