@@ -70,10 +70,9 @@ void write_ele(const std::string& path, const MeshData& m, const WriteOptions& w
   const std::size_t na = static_cast<std::size_t>(m.num_tet_attributes);
   const std::size_t cn = static_cast<std::size_t>(corners);
   const std::size_t line_room = kLineSlack + cn * (1 + detail::kMaxIntChars) + na * (4 + detail::kMaxDoubleChars);
-  detail::write_lines(file, n, [&](std::size_t begin, std::size_t end, std::string& text) {
-    std::vector<char> line(line_room);
+  detail::write_lines(file, n, line_room, [&](std::size_t begin, std::size_t end, char* p) {
     for (std::size_t t = begin; t < end; ++t) {
-      char* p = detail::put_padded(line.data(), static_cast<long long>(t) + w.first_number, 5);
+      p = detail::put_padded(p, static_cast<long long>(t) + w.first_number, 5);
       *p++ = ' ';
       *p++ = ' ';
       for (std::size_t k = 0; k < cn; ++k) {
@@ -85,8 +84,8 @@ void write_ele(const std::string& path, const MeshData& m, const WriteOptions& w
         p = detail::put_double(p, m.tet_attributes[t * na + k]);
       }
       *p++ = '\n';
-      text.append(line.data(), p);
     }
+    return p;
   });
   out += footer(w.command_line);
   file.finish();

@@ -50,27 +50,30 @@ void write_face(const std::string& path, const MeshData& m, const WriteOptions& 
                                       std::to_string(m.triface_markers.size()) + " markers)");
   bool write_markers = w.markers && !m.triface_markers.empty();
   std::size_t n = m.num_trifaces();
-  std::string out = std::to_string(n) + "  " + (write_markers ? "1" : "0") + "\n";
-  out.reserve(out.size() + n * 32);
-  char line[5 * detail::kMaxIntChars + 16];
-  for (std::size_t f = 0; f < n; ++f) {
-    char* p = detail::put_padded(line, static_cast<long long>(f) + w.first_number, 5);
-    *p++ = ' ';
-    for (int k = 0; k < 3; ++k) {
+  detail::StreamingTextFile file(path);
+  file.text() = std::to_string(n) + "  " + (write_markers ? "1" : "0") + "\n";
+  const std::size_t line_room = 5 * detail::kMaxIntChars + 16;
+  detail::write_lines(file, n, line_room, [&](std::size_t begin, std::size_t end, char* p) {
+    for (std::size_t f = begin; f < end; ++f) {
+      p = detail::put_padded(p, static_cast<long long>(f) + w.first_number, 5);
       *p++ = ' ';
-      *p++ = ' ';
-      p = detail::put_padded(p, static_cast<long long>(m.trifaces[3 * f + k]) + w.first_number, 4);
+      for (int k = 0; k < 3; ++k) {
+        *p++ = ' ';
+        *p++ = ' ';
+        p = detail::put_padded(p, static_cast<long long>(m.trifaces[3 * f + k]) + w.first_number,
+                               4);
+      }
+      if (write_markers) {
+        *p++ = ' ';
+        *p++ = ' ';
+        p = detail::put_padded(p, m.triface_markers[f], 0);
+      }
+      *p++ = '\n';
     }
-    if (write_markers) {
-      *p++ = ' ';
-      *p++ = ' ';
-      p = detail::put_padded(p, m.triface_markers[f], 0);
-    }
-    *p++ = '\n';
-    out.append(line, p);
-  }
-  out += footer(w.command_line);
-  detail::write_text_file(path, out);
+    return p;
+  });
+  file.text() += footer(w.command_line);
+  file.finish();
 }
 
 }  // namespace tetmesh::io

@@ -1,6 +1,8 @@
 #include "io/node_list.h"
 
+#include <algorithm>
 #include <charconv>
+#include <cstdint>
 #include <cstring>
 #include <vector>
 
@@ -86,12 +88,51 @@ std::string padded(long long value, int width) {
   return s;
 }
 
+namespace {
+
+constexpr char kPairs[] =
+    "00010203040506070809101112131415161718192021222324252627282930313233343536373839"
+    "40414243444546474849505152535455565758596061626364656667686970717273747576777879"
+    "8081828384858687888990919293949596979899";
+
+#if defined(__BYTE_ORDER__) && __BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__
+// The common case of the .ele/.face/.node columns: 0 <= u < 10^8 in at most 8 columns. The
+// eight digits are made from four independent pairs, the leading zeros turned into the
+// padding, and the field stored as one 8-byte word (the bytes past it are scratch that the
+// next field overwrites). No loop and no branch on the digit count: .ele writing got ~2x
+// faster than with the digit loop.
+std::uint64_t pair(unsigned v) {
+  std::uint16_t two;
+  std::memcpy(&two, kPairs + 2 * v, 2);
+  return two;
+}
+
+char* put_small(char* p, unsigned long long u, int width) {
+  const int digits = 1 + (u >= 10) + (u >= 100) + (u >= 1000) + (u >= 10000) + (u >= 100000) +
+                     (u >= 1000000) + (u >= 10000000);
+  const int columns = std::max(width, digits);
+  const unsigned hi = static_cast<unsigned>(u / 10000), lo = static_cast<unsigned>(u % 10000);
+  // Assembled in a register: four 2-byte stores to a buffer read back as one word would stall
+  // store forwarding (it took half of this function's time).
+  std::uint64_t word =
+      pair(hi / 100) | pair(hi % 100) << 16 | pair(lo / 100) << 32 | pair(lo % 100) << 48;
+  // Little-endian: the leftmost characters are the low bytes.
+  const std::uint64_t lead = (std::uint64_t{1} << (8 * (8 - digits))) - 1;
+  word = (word & ~lead) | (0x2020202020202020ull & lead);
+  word >>= 8 * (8 - columns);
+  std::memcpy(p, &word, 8);
+  return p + columns;
+}
+#endif
+
+}  // namespace
+
 char* put_padded(char* p, long long value, int width) {
+#if defined(__BYTE_ORDER__) && __BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__
+  if (value >= 0 && value < 100000000 && width <= 8)
+    return put_small(p, static_cast<unsigned long long>(value), width);
+#endif
   // Count the digits, pad, then write the digits from the right two at a time.
-  static constexpr char kPairs[] =
-      "00010203040506070809101112131415161718192021222324252627282930313233343536373839"
-      "40414243444546474849505152535455565758596061626364656667686970717273747576777879"
-      "8081828384858687888990919293949596979899";
   unsigned long long u = value < 0 ? 0ull - static_cast<unsigned long long>(value)
                                    : static_cast<unsigned long long>(value);
   int digits = 1;
@@ -109,14 +150,13 @@ char* put_padded(char* p, long long value, int width) {
   while (u >= 100) {
     const unsigned r = static_cast<unsigned>(u % 100);
     u /= 100;
-    *--q = kPairs[2 * r + 1];
-    *--q = kPairs[2 * r];
+    q -= 2;
+    std::memcpy(q, kPairs + 2 * r, 2);
   }
   if (u >= 10) {
-    *--q = kPairs[2 * u + 1];
-    *--q = kPairs[2 * u];
+    std::memcpy(q - 2, kPairs + 2 * u, 2);
   } else {
-    *--q = static_cast<char>('0' + u);
+    q[-1] = static_cast<char>('0' + u);
   }
   return p + digits;
 }
@@ -150,11 +190,15 @@ struct PointLines {
   bool write_markers;
   int first_number;
 
-  // Appends the lines of points [begin, end) to text.
-  void append(std::size_t begin, std::size_t end, std::string& text) const {
-    std::vector<char> line(kMaxIntChars + 4 + (3 + na) * (2 + kMaxDoubleChars) + 4 + kMaxIntChars + 1);
+  // Bytes one line may take.
+  std::size_t line_room() const {
+    return kMaxIntChars + 4 + (3 + na) * (2 + kMaxDoubleChars) + 4 + kMaxIntChars + 1;
+  }
+
+  // Writes the lines of points [begin, end) at p (line_room() bytes each); returns the end.
+  char* put(std::size_t begin, std::size_t end, char* p) const {
     for (std::size_t i = begin; i < end; ++i) {
-      char* p = put_padded(line.data(), static_cast<long long>(i) + first_number, 4);
+      p = put_padded(p, static_cast<long long>(i) + first_number, 4);
       p = put_text(p, "    ", 4);
       p = put_double(p, points[3 * i]);
       p = put_text(p, "  ", 2);
@@ -170,8 +214,8 @@ struct PointLines {
         p = put_padded(p, markers[i], 0);
       }
       *p++ = '\n';
-      text.append(line.data(), p);
     }
+    return p;
   }
 };
 
@@ -200,9 +244,16 @@ void append_node_list(std::string& out, const std::vector<double>& points, int n
                       const std::vector<double>& attributes, const std::vector<int>& markers,
                       const WriteOptions& w, const std::string& path) {
   const PointLines lines = start_node_list(out, points, num_attributes, attributes, markers, w, path);
-  const std::size_t n = points.size() / 3;
+  const std::size_t n = points.size() / 3, room = lines.line_room();
   out.reserve(out.size() + n * (48 + 20 * lines.na));
-  lines.append(0, n, out);
+  // In batches: the string grows by a batch's room, then shrinks to what was written.
+  const std::size_t batch = std::max<std::size_t>(1, kBatchRoomBytes / room);
+  for (std::size_t b = 0; b < n; b += batch) {
+    const std::size_t e = std::min(n, b + batch), old = out.size();
+    out.resize(old + (e - b) * room);
+    char* end = lines.put(b, e, &out[old]);
+    out.resize(static_cast<std::size_t>(end - out.data()));
+  }
 }
 
 void write_node_list(StreamingTextFile& file, const std::vector<double>& points,
@@ -211,9 +262,8 @@ void write_node_list(StreamingTextFile& file, const std::vector<double>& points,
                      const std::string& path) {
   const PointLines lines =
       start_node_list(file.text(), points, num_attributes, attributes, markers, w, path);
-  write_lines(file, points.size() / 3, [&](std::size_t begin, std::size_t end, std::string& text) {
-    lines.append(begin, end, text);
-  });
+  write_lines(file, points.size() / 3, lines.line_room(),
+              [&](std::size_t begin, std::size_t end, char* p) { return lines.put(begin, end, p); });
 }
 
 }  // namespace tetmesh::io::detail

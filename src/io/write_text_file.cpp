@@ -21,15 +21,42 @@ void StreamingTextFile::write_block() {
   text_.clear();
 }
 
-void StreamingTextFile::write(const std::string& more) {
-  write_block();
-  file_.write(more.data(), static_cast<std::streamsize>(more.size()));
+void StreamingTextFile::write(const char* data, std::size_t size) {
+  if (!text_.empty()) write_block();
+  if (size == 0) return;
+  file_.write(data, static_cast<std::streamsize>(size));
   if (!file_) finish_writing(file_, path_);
 }
 
 void StreamingTextFile::finish() {
   write_block();
   finish_writing(file_, path_);
+}
+
+bool BatchTurns::wait(std::size_t k) {
+  std::unique_lock<std::mutex> lock(mutex_);
+  changed_.wait(lock, [&] { return next_ == k || error_; });
+  return !error_;
+}
+
+void BatchTurns::done(std::size_t k) {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    next_ = k + 1;
+  }
+  changed_.notify_all();
+}
+
+void BatchTurns::fail(std::exception_ptr error) {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (!error_) error_ = error;
+  }
+  changed_.notify_all();
+}
+
+void BatchTurns::rethrow() {
+  if (error_) std::rethrow_exception(error_);
 }
 
 }  // namespace tetmesh::io::detail
