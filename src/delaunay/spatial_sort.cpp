@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <future>
 #include <memory>
 #include <thread>
 #include <utility>
@@ -101,7 +102,7 @@ const HilbertTable& hilbert_table() {
 }
 
 // Spreads the low 21 bits of v to bits 0, 3, 6, ... (the usual "magic bits" interleave).
-std::uint64_t spread_bits(std::uint32_t v) {
+inline std::uint64_t spread_bits(std::uint32_t v) {
   std::uint64_t x = v & 0x1FFFFFu;
   x = (x | x << 32) & 0x001F00000000FFFFull;
   x = (x | x << 16) & 0x001F0000FF0000FFull;
@@ -111,9 +112,11 @@ std::uint64_t spread_bits(std::uint32_t v) {
   return x;
 }
 
-std::uint64_t table_key(const HilbertTable& t, std::uint32_t x, std::uint32_t y,
-                        std::uint32_t z, int bits) {
-  const std::uint64_t m = spread_bits(x) << 2 | spread_bits(y) << 1 | spread_bits(z);
+inline std::uint64_t morton(std::uint32_t x, std::uint32_t y, std::uint32_t z) {
+  return spread_bits(x) << 2 | spread_bits(y) << 1 | spread_bits(z);
+}
+
+std::uint64_t table_key(const HilbertTable& t, std::uint64_t m, int bits) {
   std::uint64_t key = 0;
   unsigned entry = 0;  // state 0, no key bits
   int b = bits;
@@ -130,31 +133,79 @@ std::uint64_t table_key(const HilbertTable& t, std::uint32_t x, std::uint32_t y,
   return key;
 }
 
-// ---- Sorting the rounds ---------------------------------------------------------------------
+// ---- Keys of the input points ---------------------------------------------------------------
+
+// One cubic grid over the bounding box: the same scale on every axis keeps the curve isotropic.
+struct Grid {
+  double lo[3];
+  double scale;
+};
+
+constexpr double kCells = static_cast<double>((1u << kHilbertBits) - 1);
+
+Grid bounding_grid(const double* points, std::size_t n) {
+  Grid g;
+  double hi[3];
+  for (int a = 0; a < 3; ++a) g.lo[a] = hi[a] = points[a];
+  for (std::size_t i = 0; i < n; ++i)
+    for (int a = 0; a < 3; ++a) {
+      g.lo[a] = std::min(g.lo[a], points[3 * i + a]);
+      hi[a] = std::max(hi[a], points[3 * i + a]);
+    }
+  const double extent = std::max({hi[0] - g.lo[0], hi[1] - g.lo[1], hi[2] - g.lo[2]});
+  g.scale = extent > 0 && std::isfinite(extent) ? kCells / extent : 0.0;
+  return g;
+}
+
+inline std::uint64_t point_morton(const double* p, const Grid& g) {
+  std::uint32_t c[3];
+  for (int a = 0; a < 3; ++a)
+    c[a] = static_cast<std::uint32_t>(std::clamp((p[a] - g.lo[a]) * g.scale, 0.0, kCells));
+  return morton(c[0], c[1], c[2]);
+}
+
+// Keys of points [begin, end). The table walk is a chain of dependent loads; four walks in
+// lockstep overlap their latencies (1M keys: 21 ms one at a time, 13 ms four at a time).
+void compute_keys(const double* points, std::size_t begin, std::size_t end, const Grid& g,
+                  std::uint64_t* keys) {
+  const HilbertTable& t = hilbert_table();
+  constexpr int kLanes = 4;
+  static_assert(kHilbertBits % 2 == 1, "the walk below starts with one single level");
+  std::size_t i = begin;
+  for (; i + kLanes <= end; i += kLanes) {
+    std::uint64_t m[kLanes], key[kLanes];
+    unsigned entry[kLanes];
+    for (int u = 0; u < kLanes; ++u) {
+      m[u] = point_morton(points + 3 * (i + u), g);
+      entry[u] = t.first[m[u] >> (kKeyBits - 3)];
+      key[u] = entry[u] & 7u;
+    }
+    for (int b = kKeyBits - 3; b > 0;) {
+      b -= 6;
+      for (int u = 0; u < kLanes; ++u) {
+        entry[u] = t.pair[(entry[u] & ~63u) | ((m[u] >> b) & 63u)];
+        key[u] = key[u] << 6 | (entry[u] & 63u);
+      }
+    }
+    for (int u = 0; u < kLanes; ++u) keys[i + u] = key[u];
+  }
+  for (; i < end; ++i) keys[i] = table_key(t, point_morton(points + 3 * i, g), kHilbertBits);
+}
+
+// ---- Sorting one bucket ---------------------------------------------------------------------
 
 struct Keyed {
   std::uint64_t key;
   std::uint32_t point;
 };
 
-// Buffers of a run on huge pages: they are written once, at random, so 4 KiB page faults
-// would dominate (huge_pages.h).
-template <class T>
-struct HugeArray {
-  explicit HugeArray(std::size_t n)
-      : data(static_cast<T*>(memory::allocate_huge(std::max<std::size_t>(n, 1) * sizeof(T)))) {}
-  ~HugeArray() { memory::free_huge(data); }
-  HugeArray(const HugeArray&) = delete;
-  HugeArray& operator=(const HugeArray&) = delete;
-  T* data;
-};
+constexpr std::size_t kInsertionSortMax = 16;
+constexpr int kMaxDigitBits = 11;
 
-constexpr std::size_t kInsertionSortMax = 32;
-constexpr int kDigitBits = 8;
-
-// Sorts a[0, n) by key, stably, knowing that the keys agree above bit `bits` (the bucket they
-// came from). Stable all the way, so equal keys stay in point order: the result is the
-// (key, point) order whatever the bucket sizes. `tmp` has room for n entries.
+// Sorts a[0, n) by key, stably, knowing that the keys agree above bit `bits`. Stable all the
+// way, so equal keys stay in the order they came (point order): the result is the (key, point)
+// order whatever the bucket sizes. MSD radix with a digit about as wide as log2(n), so the
+// sub-buckets are tiny; constant digits cost one counting pass. `tmp` has room for n entries.
 void sort_bucket(Keyed* a, std::size_t n, int bits, Keyed* tmp) {
   if (n <= kInsertionSortMax) {
     for (std::size_t i = 1; i < n; ++i) {
@@ -165,21 +216,25 @@ void sort_bucket(Keyed* a, std::size_t n, int bits, Keyed* tmp) {
     }
     return;
   }
-  // Big bucket (clustered points): one more MSD radix digit, skipped while it is constant.
+  int width = 1;
+  while (width < kMaxDigitBits && (std::size_t{1} << width) < n) ++width;
+  std::uint32_t count[(1u << kMaxDigitBits) + 1];
   while (bits > 0) {
-    const int shift = std::max(0, bits - kDigitBits);
-    const std::uint64_t mask = (std::uint64_t{1} << (bits - shift)) - 1;
-    std::size_t count[(1 << kDigitBits) + 1] = {};
+    const int shift = std::max(0, bits - width);
+    const std::size_t digits = std::size_t{1} << (bits - shift);
+    const std::uint64_t mask = digits - 1;
+    std::fill(count, count + digits + 1, 0u);
     for (std::size_t i = 0; i < n; ++i) ++count[((a[i].key >> shift) & mask) + 1];
     bits = shift;
-    if (std::find(count + 1, count + mask + 2, n) != count + mask + 2) continue;
-    for (std::size_t d = 1; d <= mask + 1; ++d) count[d] += count[d - 1];
-    std::size_t next[(1 << kDigitBits) + 1];
-    std::copy(count, count + mask + 2, next);
-    for (std::size_t i = 0; i < n; ++i) tmp[next[(a[i].key >> shift) & mask]++] = a[i];
-    std::copy(tmp, tmp + n, a);
-    for (std::size_t d = 0; d <= mask; ++d)
-      sort_bucket(a + count[d], count[d + 1] - count[d], bits, tmp);
+    if (std::find(count + 1, count + digits + 1, n) != count + digits + 1) continue;
+    for (std::size_t d = 1; d <= digits; ++d) count[d] += count[d - 1];
+    for (std::size_t i = 0; i < n; ++i) tmp[count[(a[i].key >> shift) & mask]++] = a[i];
+    std::copy(tmp, tmp + n, a);  // count[d] is now where digit d ends
+    std::size_t from = 0;
+    for (std::size_t d = 0; d < digits; ++d) {
+      if (count[d] - from > 1) sort_bucket(a + from, count[d] - from, bits, tmp);
+      from = count[d];
+    }
     return;
   }
   // All keys equal: already in point order.
@@ -201,7 +256,7 @@ void run_halves(bool two, F&& f) {
 }  // namespace
 
 std::uint64_t hilbert_key(std::uint32_t x, std::uint32_t y, std::uint32_t z, int bits) {
-  return table_key(hilbert_table(), x, y, z, bits);
+  return table_key(hilbert_table(), morton(x, y, z), bits);
 }
 
 std::vector<std::size_t> brio_rounds(std::size_t n, std::size_t min_round) {
@@ -219,10 +274,14 @@ std::vector<std::size_t> brio_rounds(std::size_t n, std::size_t min_round) {
 }
 
 // Every round is sorted by (key, point index), as a std::sort of (key, index) pairs would, but
-// in linear time: each point goes, in index order, to a bucket named by its round and the top
-// bits of its key (about 4 points a bucket), and each bucket is then sorted stably by key. Every
-// step is stable and the buckets are independent, so the result is the same on one thread or
-// two. Keys are computed in input order (sequential reads of the points).
+// in linear time and with little fresh memory (first touches of memory are slow here):
+//   1. shuffle `order` and note each point's round; meanwhile compute the keys in input order
+//      (sequential reads of the points);
+//   2. counting sort of the point indices, in index order, into `order` by bucket = (round,
+//      top bits of the key), about kBucketSize points a bucket;
+//   3. sort each bucket by key (stably) in a small buffer.
+// Every step is stable and the buckets are independent, so the result is the same on one
+// thread or two.
 std::vector<std::uint32_t> brio_order(const double* points, std::size_t n, std::size_t min_round,
                                       std::uint64_t seed, std::vector<std::uint64_t>* point_keys,
                                       unsigned threads) {
@@ -243,9 +302,9 @@ std::vector<std::uint32_t> brio_order(const double* points, std::size_t n, std::
   keys.resize(n);
   std::unique_ptr<std::uint8_t[]> round_of(new std::uint8_t[n]);  // by point
 
-  // Thread 0 shuffles (Fisher-Yates with our own generator) and notes each point's round;
-  // thread 1 meanwhile finds one cubic grid over the bounding box (same scale on every axis
-  // keeps the curve isotropic) and computes the keys.
+  // 1. Thread 0 shuffles (Fisher-Yates with our own generator), thread 1 finds the grid; then
+  // both compute keys, thread 1 the larger share (the shuffle takes about as long as the
+  // bounding box and 3/8 of the keys).
   auto shuffle = [&] {
     for (std::size_t i = 0; i < n; ++i) order[i] = static_cast<std::uint32_t>(i);
     std::uint64_t state = seed;
@@ -257,35 +316,31 @@ std::vector<std::uint32_t> brio_order(const double* points, std::size_t n, std::
       for (std::size_t i = starts[r]; i < starts[r + 1]; ++i)
         round_of[order[i]] = static_cast<std::uint8_t>(r);
   };
-  auto make_keys = [&] {
-    double lo[3], hi[3];
-    for (int a = 0; a < 3; ++a) lo[a] = hi[a] = points[a];
-    for (std::size_t i = 0; i < n; ++i)
-      for (int a = 0; a < 3; ++a) {
-        lo[a] = std::min(lo[a], points[3 * i + a]);
-        hi[a] = std::max(hi[a], points[3 * i + a]);
+  if (two) {
+    const std::size_t key_split = n / 8 * 5;
+    std::promise<Grid> grid_promise;
+    std::shared_future<Grid> grid = grid_promise.get_future().share();
+    run_halves(true, [&](int h) {
+      if (h == 0) {
+        shuffle();
+        compute_keys(points, key_split, n, grid.get(), keys.data());
+      } else {
+        grid_promise.set_value(bounding_grid(points, n));
+        compute_keys(points, 0, key_split, grid.get(), keys.data());
       }
-    const double extent = std::max({hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]});
-    const double cells = static_cast<double>((1u << kHilbertBits) - 1);
-    const double scale = extent > 0 && std::isfinite(extent) ? cells / extent : 0.0;
-    const HilbertTable& table = hilbert_table();
-    for (std::size_t i = 0; i < n; ++i) {
-      std::uint32_t g[3];
-      for (int a = 0; a < 3; ++a) {
-        const double c = std::clamp((points[3 * i + a] - lo[a]) * scale, 0.0, cells);
-        g[a] = static_cast<std::uint32_t>(c);
-      }
-      keys[i] = table_key(table, g[0], g[1], g[2], kHilbertBits);
-    }
-  };
-  run_halves(two, [&](int half) { half == 0 ? shuffle() : make_keys(); });
+    });
+  } else {
+    shuffle();
+    compute_keys(points, 0, n, bounding_grid(points, n), keys.data());
+  }
 
-  // Round r gets 2^bucket_bits[r] buckets, one per value of the key's top bits.
+  // 2. Round r gets 2^bucket_bits[r] buckets, one per value of the key's top bits.
+  constexpr std::size_t kBucketSize = 64;
   std::vector<int> bucket_bits(rounds);
   std::vector<std::size_t> first_bucket(rounds + 1, 0);
   for (std::size_t r = 0; r < rounds; ++r) {
     int b = 0;
-    while (b < 20 && (std::size_t{4} << b) < starts[r + 1] - starts[r]) ++b;
+    while (b < 24 && (kBucketSize << b) < starts[r + 1] - starts[r]) ++b;
     bucket_bits[r] = b;
     first_bucket[r + 1] = first_bucket[r] + (std::size_t{1} << b);
   }
@@ -294,36 +349,32 @@ std::vector<std::uint32_t> brio_order(const double* points, std::size_t n, std::
     const std::size_t r = round_of[p];
     return first_bucket[r] + static_cast<std::size_t>(keys[p] >> (kKeyBits - bucket_bits[r]));
   };
-
-  // Counting sort of the points (in index order) by bucket; each half counts its own points
-  // and writes them after the first half's, so the result does not depend on the split.
+  // Each half counts its own points and writes them after the first half's, so the result
+  // does not depend on the split.
   const std::size_t mid = n / 2;
-  std::vector<std::uint32_t> count[2] = {std::vector<std::uint32_t>(buckets + 1, 0),
-                                         std::vector<std::uint32_t>(buckets + 1, 0)};
+  std::vector<std::uint32_t> next[2] = {std::vector<std::uint32_t>(buckets, 0),
+                                        std::vector<std::uint32_t>(buckets, 0)};
   run_halves(two, [&](int h) {
-    std::uint32_t* c = count[h].data();
+    std::uint32_t* c = next[h].data();
     for (std::size_t p = h ? mid : 0, end = h ? n : mid; p < end; ++p) ++c[bucket_of(p)];
   });
   std::vector<std::size_t> bucket_start(buckets + 1);
   std::size_t sum = 0;
   for (std::size_t b = 0; b < buckets; ++b) {
-    const std::uint32_t c0 = count[0][b], c1 = count[1][b];
+    const std::uint32_t c0 = next[0][b], c1 = next[1][b];
     bucket_start[b] = sum;
-    count[0][b] = static_cast<std::uint32_t>(sum);  // now where each half writes next
-    count[1][b] = static_cast<std::uint32_t>(sum + c0);
+    next[0][b] = static_cast<std::uint32_t>(sum);  // now where each half writes next
+    next[1][b] = static_cast<std::uint32_t>(sum + c0);
     sum += c0 + c1;
   }
   bucket_start[buckets] = n;
-  HugeArray<Keyed> sorted(n);
   run_halves(two, [&](int h) {
-    std::uint32_t* next = count[h].data();
+    std::uint32_t* c = next[h].data();
     for (std::size_t p = h ? mid : 0, end = h ? n : mid; p < end; ++p)
-      sorted.data[next[bucket_of(p)]++] = {keys[p], static_cast<std::uint32_t>(p)};
+      order[c[bucket_of(p)]++] = static_cast<std::uint32_t>(p);
   });
-  std::vector<std::uint32_t>().swap(count[0]);
-  std::vector<std::uint32_t>().swap(count[1]);
 
-  // Each bucket on its own; the halves split the buckets near the middle point.
+  // 3. The halves split the buckets near the middle point.
   const std::size_t split_bucket = static_cast<std::size_t>(
       std::lower_bound(bucket_start.begin(), bucket_start.end(), mid) - bucket_start.begin());
   run_halves(two, [&](int h) {
@@ -331,15 +382,16 @@ std::vector<std::uint32_t> brio_order(const double* points, std::size_t n, std::
     std::size_t largest = 0;
     for (std::size_t b = b_begin; b < b_end; ++b)
       largest = std::max(largest, bucket_start[b + 1] - bucket_start[b]);
-    std::vector<Keyed> tmp(largest > kInsertionSortMax ? largest : 0);
+    std::vector<Keyed> buffer(2 * largest);  // the bucket, then sort_bucket's scratch
     std::size_t r = 0;
     for (std::size_t b = b_begin; b < b_end; ++b) {
       while (first_bucket[r + 1] <= b) ++r;
-      sort_bucket(sorted.data + bucket_start[b], bucket_start[b + 1] - bucket_start[b],
-                  kKeyBits - bucket_bits[r], tmp.data());
+      std::uint32_t* bucket = order.data() + bucket_start[b];
+      const std::size_t size = bucket_start[b + 1] - bucket_start[b];
+      for (std::size_t i = 0; i < size; ++i) buffer[i] = {keys[bucket[i]], bucket[i]};
+      sort_bucket(buffer.data(), size, kKeyBits - bucket_bits[r], buffer.data() + size);
+      for (std::size_t i = 0; i < size; ++i) bucket[i] = buffer[i].point;
     }
-    for (std::size_t i = bucket_start[b_begin]; i < bucket_start[b_end]; ++i)
-      order[i] = sorted.data[i].point;
   });
   return order;
 }
