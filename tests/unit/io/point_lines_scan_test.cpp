@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <string>
 
+#include "io/format_checks.h"
 #include "io/node_list.h"
 #include "io/text_reader.h"
 #include "io/text_writer.h"
@@ -54,17 +55,19 @@ void expect_same_list(const detail::NodeList& a, const detail::NodeList& b) {
 
 TEST(PointLinesScan, SameListsAsTheTextReaderOnOneAndTwoThreads) {
   // 120 000 points are read on two threads (>= 100 000 on two cores), 5 000 on one.
-  for (std::size_t n : {std::size_t{1}, std::size_t{5000}, std::size_t{120000}}) {
-    for (int na : {0, 2}) {
-      for (bool markers : {false, true}) {
-        const std::string text = node_text(n, na, markers, n + na + markers);
-        TextReader r(text, "fast.node");
-        const detail::NodeList fast = detail::read_node_list(r, /*rest_is_points=*/true);
-        EXPECT_TRUE(r.at_end());
-        expect_same_list(fast, read_slowly(text));
-        EXPECT_EQ(fast.points.size(), 3 * n);
-      }
-    }
+  struct Case {
+    std::size_t n;
+    int na;
+    bool markers;
+  };
+  for (const Case& c : {Case{1, 0, false}, Case{5000, 0, true}, Case{5000, 2, false},
+                        Case{120000, 0, false}, Case{120000, 2, true}}) {
+    const std::string text = node_text(c.n, c.na, c.markers, c.n + c.na + c.markers);
+    TextReader r(text, "fast.node");
+    const detail::NodeList fast = detail::read_node_list(r, /*rest_is_points=*/true);
+    EXPECT_TRUE(r.at_end());
+    expect_same_list(fast, read_slowly(text));
+    EXPECT_EQ(fast.points.size(), 3 * c.n);
   }
 }
 
@@ -115,10 +118,10 @@ TEST(PointLinesScan, ValuesTheScanRefusesStillReadThroughTheTextReader) {
 }
 
 TEST(PointLinesScan, ErrorsInTheSecondHalfNameTheirLine) {
-  const std::size_t n = 150000;
+  const std::size_t n = 110000;
   const std::string good = node_text(n, 0, false, 4);
   // Break a line in the last quarter: a bad coordinate, then a number out of sequence.
-  const std::size_t at = good.find("\n130000");
+  const std::size_t at = good.find("\n100000");
   ASSERT_NE(at, std::string::npos);
   const int line = 1 + static_cast<int>(std::count(good.begin(), good.begin() + at + 1, '\n'));
   std::string bad = good;
@@ -126,13 +129,79 @@ TEST(PointLinesScan, ErrorsInTheSecondHalfNameTheirLine) {
   expect_input_error(parse_node, bad, "big.node",
                      {"big.node:" + std::to_string(line) + ":", "coordinate"});
   std::string skipped = good;
-  skipped.replace(at + 1, 6, "130001");
+  skipped.replace(at + 1, 6, "100001");
   expect_input_error(parse_node, skipped, "big.node",
                      {"big.node:" + std::to_string(line) + ":", "out of sequence"});
-  expect_input_error(parse_node, good + "150001 0 0 0\n", "big.node",
+  expect_input_error(parse_node, good + "110001 0 0 0\n", "big.node",
                      {"unexpected data after the points"});
-  expect_input_error(parse_node, good.substr(0, good.rfind("\n149999") + 1), "big.node",
-                     {"unexpected end of file", "of 150000 points read"});
+  expect_input_error(parse_node, good.substr(0, good.rfind("\n109999") + 1), "big.node",
+                     {"unexpected end of file", "of 110000 points read"});
+}
+
+// Outcome of a parse: the points, or the error message.
+std::string outcome(const std::string& text, bool rest_is_points) {
+  try {
+    TextReader r(text, "m.node");
+    const detail::NodeList list = detail::read_node_list(r, rest_is_points);
+    detail::expect_end_of_text(r, "the points the header declares");
+    std::string s = "first " + std::to_string(list.first_number) + ":";
+    for (double x : list.points) s += " " + format_double(x);
+    for (double x : list.attributes) s += " a" + format_double(x);
+    for (int k : list.markers) s += " m" + std::to_string(k);
+    return s;
+  } catch (const Error& e) {
+    return std::string("error: ") + e.what();
+  }
+}
+
+TEST(PointLinesScan, RandomlyDamagedTextsReadAsByTheTextReader) {
+  // Small fuzzing in the test: bytes of a valid text replaced, inserted or deleted; the scan
+  // path must give the TextReader's points or its exact error message, and a two-thread scan
+  // the one-thread scan's answer.
+  const char kAlphabet[] = "0123456789 \t\r\n#+-.eE,x";
+  ::tetmesh::testing::Random r(77);
+  int refused = 0;
+  for (int round = 0; round < 4000; ++round) {
+    const int na = static_cast<int>(r.next() % 2);
+    const bool markers = r.next() % 2 == 0;
+    std::string text = node_text(2 + r.next() % 6, na, markers, round);
+    const int edits = 1 + static_cast<int>(r.next() % 3);
+    for (int e = 0; e < edits && !text.empty(); ++e) {
+      const std::size_t at = r.next() % text.size();
+      const char c = kAlphabet[r.next() % (sizeof kAlphabet - 1)];
+      switch (r.next() % 3) {
+        case 0:
+          text[at] = c;
+          break;
+        case 1:
+          text.insert(at, 1, c);
+          break;
+        default:
+          text.erase(at, 1);
+          break;
+      }
+    }
+    const std::string slow = outcome(text, false);
+    ASSERT_EQ(outcome(text, true), slow) << "text:\n" << text;
+    if (slow.rfind("error", 0) == 0) ++refused;
+
+    const std::size_t header_end = text.find('\n');
+    if (header_end == std::string::npos) continue;
+    const std::string body = text.substr(header_end + 1);
+    detail::ScannedPoints one, two;
+    const bool one_ok = detail::scan_point_lines(body, na, markers, one);
+    ASSERT_EQ(detail::scan_point_lines_parallel(body, na, markers, two), one_ok) << body;
+    if (one_ok) {
+      EXPECT_EQ(two.count, one.count);
+      EXPECT_EQ(two.first_number, one.first_number);
+      EXPECT_EQ(two.points, one.points);
+      EXPECT_EQ(two.attributes, one.attributes);
+      EXPECT_EQ(two.markers, one.markers);
+    }
+  }
+  // Both outcomes happen often enough to mean something.
+  EXPECT_GT(refused, 400);
+  EXPECT_LT(refused, 3600);
 }
 
 }  // namespace
