@@ -161,6 +161,17 @@ TEST(BrioOrder, LastRoundIsHalfThePointsInCurveOrder) {
   EXPECT_LT(sum / 2047, 0.15);
 }
 
+TEST(BrioRounds, HalveFromTheEndDownToAtMostMinRound) {
+  for (std::size_t n : {0, 1, 64, 65, 1000, 1000000}) {
+    const std::vector<std::size_t> s = brio_rounds(n, 64);
+    ASSERT_GE(s.size(), 2u);
+    EXPECT_EQ(s.front(), 0u);
+    EXPECT_EQ(s.back(), n);
+    EXPECT_LE(s[1], std::max<std::size_t>(n, 1) > 64 ? 64u : n) << n << " points";
+    for (std::size_t k = 1; k + 1 < s.size(); ++k) EXPECT_EQ(s[k], s[k + 1] / 2) << n << " points";
+  }
+}
+
 // The sizes reach the two-thread path (65536 points and more) and the bucket sorts' special
 // cases: buckets of thousands (tight clusters), equal keys (duplicates, one point repeated).
 TEST(BrioOrder, EqualsShuffleThenSortOfKeyAndIndexPerRound) {
