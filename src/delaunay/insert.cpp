@@ -10,6 +10,9 @@ namespace {
 
 constexpr std::uint32_t kStampLimit = 0xFFFFFFF0u;
 
+// Index of the lowest set bit of a nonzero 4-bit set.
+constexpr int kLowestBit[16] = {0, 0, 1, 0, 2, 0, 1, 0, 3, 0, 1, 0, 2, 0, 1, 0};
+
 bool same_point(const double* a, const double* b) {
   return a[0] == b[0] && a[1] == b[1] && a[2] == b[2];
 }
@@ -33,12 +36,18 @@ void Inserter::prepare_stamps() {
   }
 }
 
-bool Inserter::in_conflict(TetId t, const double* p) const {
+// Kept small so that it inlines into grow_cavity: ghost tets, the rare case, go out of line.
+inline bool Inserter::in_conflict(TetId t, const double* p) const {
+  const VertexId* v = mesh_.vertices(t);
+  if ((v[0] | v[1] | v[2] | v[3]) < 0) return ghost_in_conflict(t, p);  // only the ghost is < 0
+  return in_sphere(mesh_.point(v[0]), mesh_.point(v[1]), mesh_.point(v[2]), mesh_.point(v[3]), p) > 0;
+}
+
+bool Inserter::ghost_in_conflict(TetId t, const double* p) const {
   const VertexId* v = mesh_.vertices(t);
   const int g = mesh_.ghost_corner(t);
   const double* q[4];
   for (int c = 0; c < 4; ++c) q[c] = c == g ? p : mesh_.point(v[c]);
-  if (g < 0) return in_sphere(q[0], q[1], q[2], q[3], p) > 0;
   const double side = positive_orient(q[0], q[1], q[2], q[3]);
   if (side != 0) return side > 0;
   // p on the plane of the hull face: the ghost follows the real tet behind the face, whose
@@ -52,12 +61,14 @@ bool Inserter::in_conflict(TetId t, const double* p) const {
 int Inserter::local_id(VertexId v) {
   const std::size_t slot = static_cast<std::size_t>(v + 1);
   VertexMark& mark = vertex_mark_[slot];
-  if (mark.stamp != in_stamp_) {
-    mark.stamp = in_stamp_;
-    mark.local = static_cast<std::uint32_t>(num_local_ < 255 ? num_local_ : 255);
-    ++num_local_;
-  }
-  return static_cast<int>(mark.local);
+  // Written without a branch: whether a vertex is new to the cavity is a coin toss.
+  const std::uint32_t fresh = mark.stamp != in_stamp_ ? 1u : 0u;
+  const std::uint32_t next = static_cast<std::uint32_t>(std::min(num_local_, 255));
+  const std::uint32_t id = mark.local ^ ((mark.local ^ next) & (0u - fresh));  // fresh ? next : old
+  mark.local = id;
+  mark.stamp = in_stamp_;
+  num_local_ += static_cast<int>(fresh);
+  return static_cast<int>(id);
 }
 
 bool Inserter::grow_cavity(TetId first, VertexId v) {
@@ -65,17 +76,24 @@ bool Inserter::grow_cavity(TetId first, VertexId v) {
   const std::uint32_t in = in_stamp_, out = in_stamp_ + 1;
   cavity_.clear();
   boundary_.clear();
-  num_local_ = 0;
   stamp_[first] = in;
   cavity_.push_back(first);
   for (std::size_t k = 0; k < cavity_.size(); ++k) {
     const TetId c = cavity_[k];
+    // The faces of c whose neighbour is not in the cavity yet, as a bit set: looping over its
+    // bits branches once per tet on the count instead of once per face on an unpredictable test.
+    FaceHandle across[4];
+    unsigned todo = 0;
     for (int f = 0; f < 4; ++f) {
-      const FaceHandle h = mesh_.neighbor(c, f);
+      across[f] = mesh_.neighbor(c, f);
+      todo |= (stamp_[tet_of(across[f])] != in ? 1u : 0u) << f;
+    }
+    while (todo != 0) {
+      const int f = kLowestBit[todo];
+      todo &= todo - 1;
+      const FaceHandle h = across[f];
       const TetId n = tet_of(h);
-      const std::uint32_t s = stamp_[n];
-      if (s == in) continue;
-      if (s != out) {
+      if (stamp_[n] != out) {
         if (in_conflict(n, p)) {
           // n shares face h with the cavity tet c, whose corners are ours: only the corner
           // opposite that face can be another part's (or the ghost).
@@ -104,7 +122,6 @@ bool Inserter::grow_cavity(TetId first, VertexId v) {
       b.corners[f] = v;
       b.outside = h;
       b.face = f;
-      for (int k = 0; k < 3; ++k) b.local[k] = static_cast<std::uint8_t>(local_id(cv[kFaceCorners[f][k]]));
       boundary_.push_back(b);
     }
   }
@@ -135,23 +152,25 @@ void Inserter::link_inner_face(FaceHandle h, VertexId a, VertexId b) {
 void Inserter::link_by_local_edges() {
   // Seen from p every boundary triangle (kFaceCorners order) is counterclockwise, so the two
   // triangles on a boundary edge traverse it in opposite directions: the new face holding
-  // a->b pairs with the one holding b->a. Each directed edge occurs once, so taking a partner
-  // out of the table leaves it empty for the next cavity.
-  auto link_edge = [&](FaceHandle h, int a, int b) {
-    FaceHandle& mate = edge_slots_[static_cast<std::size_t>(b * kMaxLocal + a)];
-    if (mate != kNoFace) {
-      mesh_.link(h, mate);
-      mate = kNoFace;
-    } else {
-      edge_slots_[static_cast<std::size_t>(a * kMaxLocal + b)] = h;
-    }
-  };
+  // a->b is glued to the one holding b->a. The boundary is a closed surface, so every directed
+  // edge has its reverse in this cavity: record all of them first, then each face reads its
+  // partner. No entry needs clearing (stale ones are never read) and no branch guesses which
+  // of the two faces came first.
+  FaceHandle* table = edge_slots_.data();
   for (const BoundaryFace& b : boundary_) {
     const int* fc = kFaceCorners[b.face];
+    const int l0 = b.local[0], l1 = b.local[1], l2 = b.local[2];
     // The face opposite corner fc[2] holds p and the boundary edge fc[0] -> fc[1], and so on.
-    link_edge(face_handle(b.tet, fc[2]), b.local[0], b.local[1]);
-    link_edge(face_handle(b.tet, fc[0]), b.local[1], b.local[2]);
-    link_edge(face_handle(b.tet, fc[1]), b.local[2], b.local[0]);
+    table[l0 * kMaxLocal + l1] = face_handle(b.tet, fc[2]);
+    table[l1 * kMaxLocal + l2] = face_handle(b.tet, fc[0]);
+    table[l2 * kMaxLocal + l0] = face_handle(b.tet, fc[1]);
+  }
+  for (const BoundaryFace& b : boundary_) {
+    const int* fc = kFaceCorners[b.face];
+    const int l0 = b.local[0], l1 = b.local[1], l2 = b.local[2];
+    mesh_.set_neighbor(face_handle(b.tet, fc[2]), table[l1 * kMaxLocal + l0]);
+    mesh_.set_neighbor(face_handle(b.tet, fc[0]), table[l2 * kMaxLocal + l1]);
+    mesh_.set_neighbor(face_handle(b.tet, fc[1]), table[l0 * kMaxLocal + l2]);
   }
 }
 
@@ -184,6 +203,7 @@ void Inserter::link_by_hash() {
 
 TetId Inserter::fill_cavity() {
   const std::size_t faces = boundary_.size();
+  num_local_ = 0;
   TetId real = -1;
   for (std::size_t j = 0; j < faces; ++j) {
     BoundaryFace& b = boundary_[j];
@@ -192,6 +212,8 @@ TetId Inserter::fill_cavity() {
     VertexId* c = mesh_.vertices(t);
     std::copy(b.corners, b.corners + 4, c);
     mesh_.link(face_handle(t, b.face), b.outside);
+    const int* fc = kFaceCorners[b.face];
+    for (int k = 0; k < 3; ++k) b.local[k] = static_cast<std::uint8_t>(local_id(b.corners[fc[k]]));
     if (real < 0 && c[0] != kGhost && c[1] != kGhost && c[2] != kGhost && c[3] != kGhost) real = t;
   }
   if (num_local_ <= kMaxLocal) {

@@ -72,6 +72,7 @@ class Inserter {
   static constexpr int kMaxLocal = 64;
 
   bool in_conflict(TetId t, const double* p) const;
+  bool ghost_in_conflict(TetId t, const double* p) const;
   bool owned(TetId t) const {
     const VertexId* v = mesh_.vertices(t);
     const std::uint8_t* part = own_.part;
@@ -109,8 +110,8 @@ class Inserter {
   std::vector<VertexMark> vertex_mark_;
   int num_local_ = 0;
   std::size_t large_cavities_ = 0;
-  // edge_slots_[a * kMaxLocal + b]: the new face holding directed boundary edge a->b, waiting
-  // for the face that holds b->a; kNoFace when none. Every slot is empty between insertions.
+  // edge_slots_[a * kMaxLocal + b]: the new face holding directed boundary edge a->b in the
+  // current cavity (entries of earlier cavities linger and are never read).
   std::vector<FaceHandle> edge_slots_;
   // Open-addressing table from a cavity-boundary edge to the new face waiting for its partner.
   std::vector<std::uint64_t> edge_keys_;
