@@ -123,10 +123,13 @@ bool scan_point_lines(std::string_view text, int num_attributes, bool has_marker
 bool scan_point_lines_parallel(std::string_view text, int num_attributes, bool has_markers,
                                ScannedPoints& out) {
   const std::size_t split = split_point(text);
-  // The second half's own arrays, sized from its bytes: a point line has at least 8 of them.
-  // Pages never touched cost nothing, and the advice keeps the touched ones few.
+  // The second half's own arrays, sized from its bytes: a point line holds 4 + num_attributes
+  // (+1) numbers and as many separators, so never more than the text could hold (a header may
+  // declare any number of attributes). Untouched pages cost nothing; the advice keeps the
+  // touched ones few.
   ScannedPoints second;
-  const std::size_t room = (text.size() - split) / 8 + 1;
+  const std::size_t room =
+      (text.size() - split) / (2 * (4 + static_cast<std::size_t>(num_attributes)));
   memory::reserve_huge(second.points, 3 * room);
   if (num_attributes > 0) memory::reserve_huge(second.attributes, room * num_attributes);
   if (has_markers) memory::reserve_huge(second.markers, room);

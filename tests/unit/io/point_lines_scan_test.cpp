@@ -154,6 +154,15 @@ std::string outcome(const std::string& text, bool rest_is_points) {
   }
 }
 
+TEST(PointLinesScan, HugeDeclaredCountsAllocateNothingBig) {
+  // Found by fuzz_node: the two-thread scan sized the second half's attributes by the header.
+  for (const char* header : {"100000 3 2000000000 0\n", "2000000000 3 100000 1\n"}) {
+    std::string text = header;
+    for (int i = 1; i <= 2000; ++i) text += std::to_string(i) + " 0 0 0\n";
+    expect_input_error(parse_node, text, "huge.node", {"huge.node:2:", "point attribute"});
+  }
+}
+
 TEST(PointLinesScan, RandomlyDamagedTextsReadAsByTheTextReader) {
   // Small fuzzing in the test: bytes of a valid text replaced, inserted or deleted; the scan
   // path must give the TextReader's points or its exact error message, and a two-thread scan
