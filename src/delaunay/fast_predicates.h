@@ -2,21 +2,29 @@
 //
 // Semi-static filters: the same expression trees as predicates/orient.cpp and insphere.cpp
 // (so the rounding-error counts K of predicates/error_bounds.h apply: K = 8 for orient3d,
-// K = 16 for insphere), but the permanent P is bounded by its value at M, the largest
-// |coordinate difference|, instead of being evaluated: each monomial of the orient3d
-// determinant is a product of 3 differences and there are 6 of them, so P <= 6 M^3; insphere
-// has 4 lifts (3 squares each) times 3x3 minors (6 monomials of degree 3): P <= 72 M^5. The
-// exact differences exceed the rounded ones by at most a factor 1/(1-u), u = 2^-53. Hence
-//   |det_computed - det| <= gamma_K * P,   gamma_K = K u / (1 - K u),
-// i.e. <= 5.33e-15 M^3 for orient3d and <= 1.28e-13 M^5 for insphere; the constants below
-// (6e-15, 1.5e-13) leave room for the rounding of the bound itself (a few u, relative).
+// K = 16 for insphere), but the permanent P (the expression evaluated on absolute values) is
+// bounded from quantities the filter has at hand instead of being evaluated:
+//   |det_computed - det| <= gamma_K * P,   gamma_K = K u / (1 - K u),  u = 2^-53.
+// The differences are rounded, but the exact ones exceed them by at most a factor 1/(1-u),
+// which the slack in the constants below covers (together with the rounding of the bound).
 //
-// Range. The (1 + delta) model ignores underflow and overflow, so the filters only answer when
-// 2^-100 <= M <= 2^100 (no product can overflow: M^5 <= 2^500). A difference below that range
-// can still underflow in a product, but each such event adds an absolute error below 2^-1074
-// that later operations amplify by at most (3 M^2)(6 M^3)-ish <= 2^510; the slack between our
-// constants and gamma_K * P is >= 1e-15 M^5 >= 2^-550, astronomically larger. Outside the
-// range, or when |det| is within the bound, the caller runs the library's exact predicate.
+// orient3d: each of the 6 monomials is a product of 3 differences, so P <= 6 M^3 with M the
+// largest |coordinate difference|: |error| <= 5.33e-15 M^3; we use 6e-15.
+//
+// insphere: P = sum_i lift_i * perm(minor_i), where lift_i = x_i^2 + y_i^2 + z_i^2 of point i
+// (relative to e) and the 3x3 minor of the other three points has 6 monomials |x y z| each
+// <= L^(3/2), L = max_i lift_i. So P <= 4 * L * 6 L^(3/2) = 24 L^(5/2), |error| <= 4.27e-14
+// L^(5/2). Squared, to avoid the root: the filter answers when det^2 > (4.5e-14)^2 L^5
+// (5% slack on the bound; the squares' own rounding is a few u). The lifts are needed for
+// the determinant anyway, so the bound costs four multiplications.
+//
+// Range. The (1 + delta) model ignores underflow and overflow, so orient3d answers only when
+// 2^-100 <= M <= 2^100, insphere only when 2^-180 <= L <= 2^180 (so L^5 and det^2, at most
+// 2^910, stay finite and normal). A difference below that range can still underflow in a
+// product, but each such event adds an absolute error below 2^-1074 that later operations
+// amplify by at most M^2 <= 2^200 (orient3d) or L^2 <= 2^360 (insphere), astronomically below
+// the slack of the bound (>= 1e-15 M^3 >= 2^-350, resp. 2e-15 L^(5/2) >= 2^-500).
+// Outside the range, or when |det| is within the bound, the caller runs the exact predicate.
 #pragma once
 
 #include <cmath>
@@ -26,7 +34,10 @@ namespace tetmesh::delaunay::fast {
 constexpr double kRangeLow = 0x1p-100;
 constexpr double kRangeHigh = 0x1p100;
 constexpr double kOrient3dConstant = 6e-15;
-constexpr double kInsphereConstant = 1.5e-13;
+constexpr double kInsphereConstant = 4.5e-14;
+constexpr double kInsphereConstantSquared = kInsphereConstant * kInsphereConstant;
+constexpr double kLiftLow = 0x1p-180;
+constexpr double kLiftHigh = 0x1p180;
 
 inline double max3(double a, double b, double c) {
   const double m = a > b ? a : b;
@@ -54,16 +65,17 @@ inline int orient3d_sign(const double* a, const double* b, const double* c, cons
 inline int insphere_sign(const double* a, const double* b, const double* c, const double* d,
                          const double* e) {
   const double* p[4] = {a, b, c, d};
-  double x[4], y[4], z[4], lift[4], mi[4];
+  double x[4], y[4], z[4], lift[4];
   for (int i = 0; i < 4; ++i) {
     x[i] = p[i][0] - e[0];
     y[i] = p[i][1] - e[1];
     z[i] = p[i][2] - e[2];
     lift[i] = (x[i] * x[i] + y[i] * y[i]) + z[i] * z[i];
-    mi[i] = max3(std::fabs(x[i]), std::fabs(y[i]), std::fabs(z[i]));
   }
-  const double m = max3(mi[0], mi[1], mi[2] > mi[3] ? mi[2] : mi[3]);
-  if (!(m >= kRangeLow && m <= kRangeHigh)) return 0;
+  const double l01 = lift[0] > lift[1] ? lift[0] : lift[1];
+  const double l23 = lift[2] > lift[3] ? lift[2] : lift[3];
+  const double big = l01 > l23 ? l01 : l23;
+  if (!(big >= kLiftLow && big <= kLiftHigh)) return 0;
   const double m01 = x[0] * y[1] - x[1] * y[0], m02 = x[0] * y[2] - x[2] * y[0];
   const double m03 = x[0] * y[3] - x[3] * y[0], m12 = x[1] * y[2] - x[2] * y[1];
   const double m13 = x[1] * y[3] - x[3] * y[1], m23 = x[2] * y[3] - x[3] * y[2];
@@ -72,11 +84,9 @@ inline int insphere_sign(const double* a, const double* b, const double* c, cons
   const double m_abd = (z[0] * m13 - z[1] * m03) + z[3] * m01;
   const double m_abc = (z[0] * m12 - z[1] * m02) + z[2] * m01;
   const double det = (lift[1] * m_acd - lift[0] * m_bcd) + (lift[3] * m_abc - lift[2] * m_abd);
-  const double m2 = m * m;
-  const double bound = kInsphereConstant * (m2 * m2 * m);
-  if (det > bound) return 1;
-  if (det < -bound) return -1;
-  return 0;
+  const double big2 = big * big;
+  if (det * det <= kInsphereConstantSquared * (big2 * big2 * big)) return 0;
+  return det > 0 ? 1 : -1;
 }
 
 }  // namespace tetmesh::delaunay::fast

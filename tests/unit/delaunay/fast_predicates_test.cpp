@@ -65,6 +65,19 @@ TEST(FastPredicates, AgreeWithExactOnRandomPoints) {
   }
 }
 
+TEST(FastPredicates, InsphereRangeFollowsTheLargestLift) {
+  // Differences up to 2^85: lifts below 2^180, the filter answers (and agrees). Up to 2^95:
+  // lifts beyond 2^180, where L^5 could overflow, so insphere abstains; orient3d (M < 2^100)
+  // still answers.
+  Counts o3, is;
+  check_points(0x1p85, false, 5, o3, is);
+  EXPECT_GT(is.answered, 19000);
+  Counts o3_big, is_big;
+  check_points(0x1p95, false, 5, o3_big, is_big);
+  EXPECT_EQ(is_big.answered, 0);
+  EXPECT_GT(o3_big.answered, 19000);
+}
+
 TEST(FastPredicates, AbstainOrAgreeOnDegenerateInputs) {
   Counts o3, is;
   check_points(1.0, true, 11, o3, is);
