@@ -200,7 +200,7 @@ struct Keyed {
 };
 
 constexpr std::size_t kInsertionSortMax = 16;
-constexpr int kMaxDigitBits = 11;
+constexpr int kMaxDigitBits = 8;
 
 // Sorts a[0, n) by key, stably, knowing that the keys agree above bit `bits`. Stable all the
 // way, so equal keys stay in the order they came (point order): the result is the (key, point)
