@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "io/number_format.h"
 #include "io/text_reader.h"
 #include "io/write_text_file.h"
 #include "tetmesh/io.h"
@@ -40,15 +41,5 @@ void write_node_list(StreamingTextFile& file, const std::vector<double>& points,
 
 // Right-aligns an integer in `width` columns, as TetGen's "%4d"-style columns do.
 std::string padded(long long value, int width);
-
-// The same two formats written at `p` (no terminating NUL), returning the end: the writers of
-// big files (.node, .ele, .face) build each line in a buffer and append it once, instead of
-// building and copying a temporary string per number. A padded integer takes at most
-// max(width, 20) chars (callers keep width <= kMaxIntChars and leave kMaxIntChars bytes of
-// room: the padding is stored in fixed-size blocks), a double at most 24.
-char* put_padded(char* p, long long value, int width);
-char* put_double(char* p, double value);  // as format_double()
-constexpr std::size_t kMaxIntChars = 24;
-constexpr std::size_t kMaxDoubleChars = 32;
 
 }  // namespace tetmesh::io::detail

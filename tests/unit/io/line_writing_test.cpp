@@ -3,13 +3,14 @@
 // two threads taking turns. Both must give exactly the bytes of the plain formulation.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <climits>
 #include <cstring>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
-#include "io/node_list.h"
+#include "io/number_format.h"
 #include "io/write_text_file.h"
 #include "tetgen_format_test_util.h"
 #include "unit/delaunay/point_sets.h"
@@ -48,6 +49,22 @@ TEST(LineWriting, PaddedIntegersAtEveryDigitCountAndWidth) {
   }
   for (long long v : values)
     for (int width : {0, 1, 4, 5, 7, 8, 9, 12, 20, 24}) expect_padded(v, width);
+}
+
+TEST(LineWriting, PaddedIntegersFromZeroToTwoMillionAndEveryEightDigitBoundary) {
+  // The word-at-a-time path serves 0 <= v < 10^8 in widths up to 8: every value of the first
+  // two million (all digit patterns of .ele/.face indices of a million-point mesh), then a
+  // stride through the rest, then the values around each power of ten where the digit count
+  // and the division lanes change.
+  for (long long v = 0; v < 2000000; ++v) expect_padded(v, v % 2 == 0 ? 5 : 4);
+  for (long long v = 2000000; v < 100000000; v += 9973) {
+    for (int width : {0, 8}) expect_padded(v, width);
+  }
+  for (long long p = 1; p <= 100000000; p *= 10) {
+    for (long long v = std::max(0ll, p - 3); v <= p + 3; ++v) {
+      for (int width = 0; width <= 10; ++width) expect_padded(v, width);
+    }
+  }
 }
 
 // 300 000 items: on two threads in many batches; each line's text depends on its item only.
