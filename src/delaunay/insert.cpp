@@ -99,7 +99,7 @@ bool Inserter::grow_cavity(TetId first, VertexId v) {
           // opposite that face can be another part's (or the ghost).
           if (own_.part) {
             const VertexId far = mesh_.vertices(n)[face_of(h)];
-            if (far < 0 || (own_.part[far] & own_.mask) != own_.me) return false;
+            if (far != kGhost && (own_.part[far] & own_.mask) != own_.me) return false;
           }
           stamp_[n] = in;
           cavity_.push_back(n);
@@ -257,7 +257,7 @@ InsertResult Inserter::insert(VertexId v, TetId start) {
     in_stamp_ = 2;
   }
   if (own_.part) {
-    if (mesh_.is_ghost(t) || !owned(t)) return {start, -1, true};
+    if (!owned(t)) return {start, -1, true};
     if (!grow_cavity(t, v)) return {start, -1, true};
     const std::size_t extra = boundary_.size() > cavity_.size() ? boundary_.size() - cavity_.size() : 0;
     if (!mesh_.can_allocate(*cursor_, extra)) return {start, -1, true};

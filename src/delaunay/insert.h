@@ -22,14 +22,16 @@ struct InsertResult {
   bool deferred = false;      // owned mode only: p needs a tet it does not own; mesh unchanged
 };
 
-// Owned mode, for two inserters working on one mesh at once. Every vertex belongs to one part
-// (the one whose `me` equals part[v] & mask; the ghost to none) and a tet to a part when all
-// four corners do. An inserter in
-// owned mode only walks through, deletes and rewrites tets of its own part; when p's walk or
-// cavity needs any other tet it gives up before changing anything (deferred). That is enough
-// to keep two inserters of different parts apart: a tet either owns or neighbours shares three
-// corners with it, so it is never deleted or relinked by the other part, and a face the other
-// part relinks has three corners of that part, so it is never the face of one of ours.
+// Owned mode, for two inserters working on one mesh at once. Every real vertex belongs to one
+// part (the one whose `me` equals part[v] & mask), the ghost vertex to both, and a tet to a
+// part when all four corners do (so a ghost tet belongs to the part of its hull face, and
+// points outside the hull need not wait). An inserter in owned mode only walks through,
+// deletes and rewrites tets of its own part; when p's walk or cavity needs any other tet it
+// gives up before changing anything (deferred). That is enough to keep two inserters of
+// different parts apart: a tet either owns or neighbours shares three corners with it, at
+// least two of them real and of its part, so it is never deleted or relinked by the other
+// part; and a face the other part relinks has three corners in that part or the ghost, at
+// least two real, so it is never the face of one of ours.
 struct Ownership {
   const std::uint8_t* part = nullptr;  // part of each vertex (under the mask)
   std::uint8_t mask = 0xFF;
@@ -77,8 +79,8 @@ class Inserter {
     const VertexId* v = mesh_.vertices(t);
     const std::uint8_t* part = own_.part;
     const std::uint8_t m = own_.mask, me = own_.me;
-    return v[0] >= 0 && v[1] >= 0 && v[2] >= 0 && v[3] >= 0 && (part[v[0]] & m) == me &&
-           (part[v[1]] & m) == me && (part[v[2]] & m) == me && (part[v[3]] & m) == me;
+    auto mine = [&](VertexId x) { return x == kGhost || (part[x] & m) == me; };
+    return mine(v[0]) && mine(v[1]) && mine(v[2]) && mine(v[3]);
   }
   // False when, in owned mode, the cavity would need a tet of another part.
   bool grow_cavity(TetId first, VertexId v);

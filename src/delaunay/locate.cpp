@@ -49,13 +49,16 @@ TetId locate(const TetMesh& mesh, const double* p, TetId start, std::uint32_t& r
 
 TetId locate_owned(const TetMesh& mesh, const double* p, TetId start, std::uint32_t& rng,
                    const std::uint8_t* part, std::uint8_t mask, std::uint8_t me) {
-  auto mine = [&](VertexId v) { return v >= 0 && (part[v] & mask) == me; };
+  // The ghost vertex belongs to both parts (insert.h), so the walk may end in a ghost tet of
+  // the part; the start must be a real tet of the part.
+  auto mine = [&](VertexId v) { return v == kGhost || (part[v] & mask) == me; };
   return walk(mesh, p, start, rng, [&](TetId t, int through) {
     const VertexId* v = mesh.vertices(t);
     // Entered from a tet of the part: the face's corners are the part's, only the far one
     // needs a look.
     if (through >= 0) return mine(v[through]);
-    return mine(v[0]) && mine(v[1]) && mine(v[2]) && mine(v[3]);
+    return v[0] >= 0 && v[1] >= 0 && v[2] >= 0 && v[3] >= 0 && mine(v[0]) && mine(v[1]) &&
+           mine(v[2]) && mine(v[3]);
   });
 }
 

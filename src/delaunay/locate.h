@@ -16,11 +16,11 @@ namespace tetmesh::delaunay {
 // `rng` is the walk's generator state (any nonzero value), advanced by the call.
 TetId locate(const TetMesh& mesh, const double* p, TetId start, std::uint32_t& rng);
 
-// The same walk restricted to the tets of one part (see Ownership in insert.h): returns a real
-// tet of part `me` (vertices v with part[v] & mask == me) whose closure contains p, or -1 as
-// soon as the walk would leave the part
-// (including start not in it and p outside the hull). Reads only tets of the part and their
-// neighbours, which the other part never changes.
+// The same walk restricted to the tets of one part (see Ownership in insert.h: real vertices v
+// with part[v] & mask == me, and the ghost): returns what locate() would, a real tet of the
+// part or a ghost tet of the part, or -1 as soon as the walk would leave the part (including
+// a start that is not a real tet of it). Reads only tets of the part and their neighbours,
+// which the other part never changes.
 TetId locate_owned(const TetMesh& mesh, const double* p, TetId start, std::uint32_t& rng,
                    const std::uint8_t* part, std::uint8_t mask, std::uint8_t me);
 

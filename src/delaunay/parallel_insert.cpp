@@ -96,6 +96,10 @@ TwoPartResult insert_two_parts(TetMesh& mesh, const TwoPartJob& job,
   for (std::size_t s : job.rounds)
     if (s > job.begin && s < job.end) bounds.push_back(s);
   bounds.push_back(job.end);
+  // Two rounds with no new points: the last round's deferred points (near its cut) retried
+  // under the other cut, where most are inside a part, then the rest under the first again.
+  bounds.push_back(job.end);
+  bounds.push_back(job.end);
   std::vector<VertexId> carried;  // deferred in the last round, retried first in this one
   TetId seed = job.seed;
   for (std::size_t r = 0; r + 1 < bounds.size(); ++r) {
