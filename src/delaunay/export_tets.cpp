@@ -24,8 +24,9 @@ void in_two(std::size_t begin, std::size_t end, unsigned threads, const F& f) {
 
 // Output rows are written chunk by chunk: the arrays grow by one chunk's tets, then the chunk
 // (with `release`) is freed, so the output's pages become resident only as the mesh's go away.
+// Exactly one of neighbors and hull_faces is given.
 void export_impl(const TetMesh& mesh, TetMesh* release, unsigned threads, std::vector<int>& tets,
-                 std::vector<int>& neighbors) {
+                 std::vector<int>* neighbors, std::vector<std::uint8_t>* hull_faces) {
   const std::size_t slots = mesh.num_slots();
   constexpr std::size_t kBlock = TetMesh::kChunkSize;
   const std::size_t blocks = (slots + kBlock - 1) / kBlock;
@@ -55,20 +56,38 @@ void export_impl(const TetMesh& mesh, TetMesh* release, unsigned threads, std::v
   });
   const std::size_t count = first_row[blocks];
   tets.clear();
-  neighbors.clear();
   memory::reserve_huge(tets, 4 * count);
-  memory::reserve_huge(neighbors, 4 * count);
+  if (neighbors) {
+    neighbors->clear();
+    memory::reserve_huge(*neighbors, 4 * count);
+  } else {
+    hull_faces->clear();
+    memory::reserve_huge(*hull_faces, count);
+  }
   for (std::size_t b = 0; b < blocks; ++b) {
     tets.resize(4 * first_row[b + 1]);
-    neighbors.resize(4 * first_row[b + 1]);
+    if (neighbors) {
+      neighbors->resize(4 * first_row[b + 1]);
+    } else {
+      hull_faces->resize(first_row[b + 1]);
+    }
     in_two(b * kBlock, std::min(slots, (b + 1) * kBlock), threads, [&](std::size_t t0, std::size_t t1) {
       for (std::size_t t = t0; t < t1; ++t) {
         if (index[t] < 0) continue;
-        const std::size_t row = 4 * static_cast<std::size_t>(index[t]);
-        const VertexId* v = mesh.vertices(static_cast<TetId>(t));
-        for (int c = 0; c < 4; ++c) tets[row + c] = v[c];
-        for (int c = 0; c < 4; ++c)
-          neighbors[row + c] = index[static_cast<std::size_t>(tet_of(mesh.neighbor(static_cast<TetId>(t), c)))];
+        const std::size_t row = static_cast<std::size_t>(index[t]);
+        const TetId id = static_cast<TetId>(t);
+        const VertexId* v = mesh.vertices(id);
+        for (int c = 0; c < 4; ++c) tets[4 * row + c] = v[c];
+        if (neighbors) {
+          for (int c = 0; c < 4; ++c)
+            (*neighbors)[4 * row + c] = index[static_cast<std::size_t>(tet_of(mesh.neighbor(id, c)))];
+        } else {
+          // A hull face's neighbour is a ghost tet: among live tets, exactly those without a row.
+          unsigned mask = 0;
+          for (int c = 0; c < 4; ++c)
+            mask |= (index[static_cast<std::size_t>(tet_of(mesh.neighbor(id, c)))] < 0 ? 1u : 0u) << c;
+          (*hull_faces)[row] = static_cast<std::uint8_t>(mask);
+        }
       }
     });
     if (release) release->release_below((b + 1) * kBlock);
@@ -80,12 +99,17 @@ void export_impl(const TetMesh& mesh, TetMesh* release, unsigned threads, std::v
 
 void export_tets(const TetMesh& mesh, std::vector<int>& tets, std::vector<int>& neighbors,
                  unsigned threads) {
-  export_impl(mesh, nullptr, threads, tets, neighbors);
+  export_impl(mesh, nullptr, threads, tets, &neighbors, nullptr);
 }
 
 void export_and_release_tets(TetMesh& mesh, std::vector<int>& tets, std::vector<int>& neighbors,
                              unsigned threads) {
-  export_impl(mesh, &mesh, threads, tets, neighbors);
+  export_impl(mesh, &mesh, threads, tets, &neighbors, nullptr);
+}
+
+void export_and_release_tets(TetMesh& mesh, std::vector<int>& tets,
+                             std::vector<std::uint8_t>& hull_faces, unsigned threads) {
+  export_impl(mesh, &mesh, threads, tets, nullptr, &hull_faces);
 }
 
 }  // namespace tetmesh::delaunay

@@ -1,6 +1,7 @@
 // The real tets of a TetMesh as flat output arrays (ghost tets dropped, ids compacted).
 #pragma once
 
+#include <cstdint>
 #include <vector>
 
 #include "delaunay/tet_mesh.h"
@@ -17,5 +18,11 @@ void export_tets(const TetMesh& mesh, std::vector<int>& tets, std::vector<int>& 
 // + output); the mesh must not be used afterwards.
 void export_and_release_tets(TetMesh& mesh, std::vector<int>& tets, std::vector<int>& neighbors,
                              unsigned threads = 1);
+
+// The same without neighbours, for outputs that need only the hull: bit f of hull_faces[t] is
+// set when face f of tet t (opposite corner f) is on the convex hull. A sixteenth of the
+// memory traffic of the neighbour array.
+void export_and_release_tets(TetMesh& mesh, std::vector<int>& tets,
+                             std::vector<std::uint8_t>& hull_faces, unsigned threads = 1);
 
 }  // namespace tetmesh::delaunay

@@ -52,17 +52,24 @@ MeshData mesh_point_set(const Options& options, const MeshData& in, const LogSin
   }
 
   std::vector<int> tets, neighbors;
+  std::vector<std::uint8_t> hull_mask;  // instead of neighbors when no output needs them
   // Two threads for big meshes when there are two cores (the arrays are the same either way).
   const unsigned threads =
       in.num_points() >= BuildOptions{}.parallel_min ? std::min(2u, std::thread::hardware_concurrency()) : 1;
-  export_and_release_tets(dt.mesh, tets, neighbors, threads);
   std::size_t hull_faces = 0;
-  for (int n : neighbors) hull_faces += n < 0 ? 1 : 0;
+  if (output::needs_neighbors(options)) {
+    export_and_release_tets(dt.mesh, tets, neighbors, threads);
+    for (int n : neighbors) hull_faces += n < 0 ? 1 : 0;
+  } else {
+    export_and_release_tets(dt.mesh, tets, hull_mask, threads);
+    for (std::uint8_t m : hull_mask)
+      hull_faces += static_cast<std::size_t>((m & 1) + (m >> 1 & 1) + (m >> 2 & 1) + (m >> 3 & 1));
+  }
   const std::size_t num_tets = tets.size() / 4;
   const std::size_t vertices = in.num_points() - duplicates;
 
   MeshData out = output::build_point_set_output(options, in, std::move(tets), std::move(neighbors),
-                                                dt.duplicate_of);
+                                                hull_mask, dt.duplicate_of);
   if (talk) {
     const std::size_t faces = (4 * num_tets + hull_faces) / 2;
     // Euler's relation for a triangulated ball: V - E + F - T = 1.

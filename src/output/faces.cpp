@@ -28,4 +28,20 @@ void build_faces(const std::vector<int>& tets, const std::vector<int>& neighbors
   }
 }
 
+void build_hull_faces(const std::vector<int>& tets, const std::vector<std::uint8_t>& hull_faces,
+                      std::vector<int>& trifaces, std::vector<int>& markers) {
+  trifaces.clear();
+  markers.clear();
+  std::size_t count = 0;
+  for (std::uint8_t mask : hull_faces) count += static_cast<std::size_t>((mask & 1) + (mask >> 1 & 1) + (mask >> 2 & 1) + (mask >> 3 & 1));
+  trifaces.reserve(3 * count);
+  markers.assign(count, 1);
+  for (std::size_t t = 0; t < hull_faces.size(); ++t) {
+    if (hull_faces[t] == 0) continue;
+    for (int f = 0; f < 4; ++f)
+      if (hull_faces[t] >> f & 1)
+        for (int k = 0; k < 3; ++k) trifaces.push_back(tets[4 * t + kFaceCorners[f][k]]);
+  }
+}
+
 }  // namespace tetmesh::output

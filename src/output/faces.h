@@ -1,6 +1,7 @@
 // Triangular faces of a tetrahedral mesh for the .face output (manual 4.1.5).
 #pragma once
 
+#include <cstdint>
 #include <vector>
 
 namespace tetmesh::output {
@@ -16,5 +17,10 @@ constexpr int kFaceCorners[4][3] = {{1, 3, 2}, {0, 2, 3}, {0, 3, 1}, {0, 1, 2}};
 // lower-numbered of its tets, so the order follows the .ele file.
 void build_faces(const std::vector<int>& tets, const std::vector<int>& neighbors, bool all_faces,
                  std::vector<int>& trifaces, std::vector<int>& markers);
+
+// The boundary faces only (marker 1), from a hull mask per tet (bit f: face f is on the hull)
+// instead of neighbours; the same faces in the same order as build_faces without all_faces.
+void build_hull_faces(const std::vector<int>& tets, const std::vector<std::uint8_t>& hull_faces,
+                      std::vector<int>& trifaces, std::vector<int>& markers);
 
 }  // namespace tetmesh::output

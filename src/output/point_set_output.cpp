@@ -48,14 +48,19 @@ std::vector<int> copy_points(const MeshData& in, const std::vector<int>& duplica
 }  // namespace
 
 MeshData build_point_set_output(const Options& options, const MeshData& in, std::vector<int> tets,
-                                std::vector<int> neighbors, const std::vector<int>& duplicate_of) {
+                                std::vector<int> neighbors, const std::vector<std::uint8_t>& hull_faces,
+                                const std::vector<int>& duplicate_of) {
   MeshData out;
   out.first_number = options.zero_index ? 0 : in.first_number;
   const std::vector<int> new_id = copy_points(in, duplicate_of, options.jettison, out);
   if (!new_id.empty())
     for (int& v : tets) v = new_id[static_cast<std::size_t>(v)];
 
-  build_faces(tets, neighbors, options.all_faces, out.trifaces, out.triface_markers);
+  if (needs_neighbors(options)) {
+    build_faces(tets, neighbors, options.all_faces, out.trifaces, out.triface_markers);
+  } else {
+    build_hull_faces(tets, hull_faces, out.trifaces, out.triface_markers);
+  }
 
   // Point markers: a nonzero input marker wins; otherwise 1 on the hull, 0 inside.
   out.point_markers.assign(out.num_points(), 0);

@@ -36,6 +36,23 @@ std::size_t count_boundary(const std::vector<int>& nbrs) {
   return static_cast<std::size_t>(std::count(nbrs.begin(), nbrs.end(), -1));
 }
 
+// Without -n/-f/-e/-o2 the hull faces come from a per-tet hull mask, not from neighbours: the
+// .face and .ele contents must be exactly those of a run that also builds neighbours (same
+// faces, same order), here on a small set, a degenerate one and one big enough for two parts.
+TEST(PointSetOutput, HullMaskPathGivesTheSameFacesAsTheNeighbourPath) {
+  for (const auto& points : {testing::uniform_points(300, 3), testing::lattice_points(6),
+                             testing::uniform_points(60000, 4)}) {
+    const MeshData plain = tetrahedralize("Q", input_points(points));
+    const MeshData with_neighbors = tetrahedralize("nQ", input_points(points));
+    EXPECT_TRUE(plain.neighbors.empty());
+    ASSERT_EQ(plain.tets, with_neighbors.tets);
+    EXPECT_EQ(plain.trifaces, with_neighbors.trifaces);
+    EXPECT_EQ(plain.triface_markers, with_neighbors.triface_markers);
+    EXPECT_EQ(plain.point_markers, with_neighbors.point_markers);
+    EXPECT_EQ(plain.num_trifaces(), count_boundary(with_neighbors.neighbors));
+  }
+}
+
 TEST(PointSetOutput, HullFacesPointInwardAndMatchTheBoundaryOfTheTets) {
   const MeshData out = tetrahedralize("nQ", input_points(testing::uniform_points(300, 1)));
   ASSERT_EQ(out.corners_per_tet, 4);
