@@ -3,6 +3,8 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
+#include <system_error>
 
 #include "memory/huge_pages.h"
 #include "tetmesh/error.h"
@@ -30,12 +32,11 @@ void FileText::allocate(std::size_t capacity) {
 FileText::FileText(const std::string& path) : data_(nullptr, Release{}) {
   std::unique_ptr<std::FILE, int (*)(std::FILE*)> f(std::fopen(path.c_str(), "rb"), &std::fclose);
   if (!f) throw Error(ErrorKind::Io, path + ": cannot open: " + std::strerror(errno));
-  std::size_t expected = 0;
-  if (std::fseek(f.get(), 0, SEEK_END) == 0) {
-    const long size = std::ftell(f.get());
-    if (size > 0) expected = static_cast<std::size_t>(size);
-    std::rewind(f.get());
-  }
+  // The size from the file system, not fseek/ftell: those report nonsense for directories
+  // (ext4 gives ~2^63), and a pipe has none (0: the buffer grows instead).
+  std::error_code size_error;
+  const std::uintmax_t size = std::filesystem::file_size(path, size_error);
+  const std::size_t expected = size_error ? 0 : static_cast<std::size_t>(size);
   // One byte more than the size: a full buffer then means the file grew, never "exactly full".
   allocate(expected + 1);
   for (;;) {

@@ -56,6 +56,21 @@ TEST(FileText, PipeOfUnknownSizeGrowsTheBuffer) {
   std::remove(path.c_str());
 }
 
+TEST(FileText, DirectoryIsAnIoErrorNotAHugeAllocation) {
+  // fseek/ftell on an ext4 directory report a size near 2^63.
+  const std::string dir = temp_path("dir.node");
+  std::remove(dir.c_str());
+  ASSERT_EQ(mkdir(dir.c_str(), 0700), 0);
+  expect_error(
+      [&] {
+        MeshData m;
+        read_node(dir, m);
+      },
+      ErrorKind::Io, {dir + ": "});
+  expect_error([&] { read_file(dir); }, ErrorKind::Io, {dir + ": "});
+  rmdir(dir.c_str());
+}
+
 TEST(FileText, MissingFileNamesItself) {
   expect_error([] { detail::FileText file("/nonexistent/dir/x.node"); }, ErrorKind::Io,
                {"/nonexistent/dir/x.node: cannot open:"});
