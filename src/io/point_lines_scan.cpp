@@ -4,6 +4,7 @@
 #include <climits>
 #include <cmath>
 #include <cstring>
+#include <exception>
 #include <thread>
 
 #include "memory/huge_pages.h"
@@ -95,7 +96,9 @@ bool scan_point_lines(std::string_view text, int num_attributes, bool has_marker
   long long expected = out.first_number + static_cast<long long>(out.count);
   while (s.next_record()) {
     long long number = 0;
-    if (!s.take_int(number)) return false;
+    // Point numbers are never negative (first_number -1 means "no line yet"); the slow path
+    // names the bad number.
+    if (!s.take_int(number) || number < 0) return false;
     if (out.first_number < 0) out.first_number = expected = number;
     if (number != expected) return false;
     ++expected;
@@ -133,12 +136,26 @@ bool scan_point_lines_parallel(std::string_view text, int num_attributes, bool h
   memory::reserve_huge(second.points, 3 * room);
   if (num_attributes > 0) memory::reserve_huge(second.attributes, room * num_attributes);
   if (has_markers) memory::reserve_huge(second.markers, room);
+  // A failure to grow an array (std::bad_alloc) in either half is rethrown here, after the
+  // join, never left to end the program.
   bool second_ok = false;
+  std::exception_ptr second_error;
   std::thread other([&] {
-    second_ok = scan_point_lines(text.substr(split), num_attributes, has_markers, second);
+    try {
+      second_ok = scan_point_lines(text.substr(split), num_attributes, has_markers, second);
+    } catch (...) {
+      second_error = std::current_exception();
+    }
   });
-  const bool first_ok = scan_point_lines(text.substr(0, split), num_attributes, has_markers, out);
+  bool first_ok = false;
+  try {
+    first_ok = scan_point_lines(text.substr(0, split), num_attributes, has_markers, out);
+  } catch (...) {
+    other.join();
+    throw;
+  }
   other.join();
+  if (second_error) std::rethrow_exception(second_error);
   if (!first_ok || !second_ok) return false;
   if (second.count == 0) return true;
   if (out.count > 0 && second.first_number != out.first_number + static_cast<long long>(out.count))

@@ -138,6 +138,22 @@ TEST(PointLinesScan, ErrorsInTheSecondHalfNameTheirLine) {
                      {"unexpected end of file", "of 110000 points read"});
 }
 
+TEST(PointLinesScan, NegativePointNumbersAreRejectedAsByTheTextReader) {
+  // Found in review: "no line yet" was first_number < 0, so each negative number restarted the
+  // numbering and such files were accepted.
+  expect_input_error(parse_node, "3 3 0 0\n-7 0 0 0\n-9 1 0 0\n1 0 1 0\n", "neg.node",
+                     {"neg.node:2:", "-7"});
+  expect_input_error(parse_node, "3 3 0 0\n-1 0 0 0\n0 1 0 0\n1 0 1 0\n", "neg.node",
+                     {"neg.node:2:", "-1"});
+  // In the second thread's half: an extra line numbered -77777 first in it, the last one gone.
+  const std::size_t n = 200000;
+  const std::string good = node_text(n, 0, false, 6);
+  const std::size_t mid = good.find('\n', good.size() / 2) + 1;
+  std::string bad = good.substr(0, mid) + "-77777 0 0 0\n" + good.substr(mid);
+  bad.erase(bad.rfind("\n200000") + 1);
+  expect_input_error(parse_node, bad, "big.node", {"-77777"});
+}
+
 // Outcome of a parse: the points, or the error message.
 std::string outcome(const std::string& text, bool rest_is_points) {
   try {
