@@ -85,8 +85,9 @@ inline int insphere_sign(const double* a, const double* b, const double* c, cons
   const double m_abc = (z[0] * m12 - z[1] * m02) + z[2] * m01;
   const double det = (lift[1] * m_acd - lift[0] * m_bcd) + (lift[3] * m_abc - lift[2] * m_abd);
   const double big2 = big * big;
-  if (det * det <= kInsphereConstantSquared * (big2 * big2 * big)) return 0;
-  return det > 0 ? 1 : -1;
+  // Written so that a NaN anywhere abstains (every comparison with NaN is false).
+  if (det * det > kInsphereConstantSquared * (big2 * big2 * big)) return det > 0 ? 1 : -1;
+  return 0;
 }
 
 }  // namespace tetmesh::delaunay::fast

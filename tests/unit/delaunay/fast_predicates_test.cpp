@@ -78,6 +78,16 @@ TEST(FastPredicates, InsphereRangeFollowsTheLargestLift) {
   EXPECT_GT(o3_big.answered, 19000);
 }
 
+TEST(FastPredicates, NaNCoordinatesMakeTheFiltersAbstain) {
+  // Callers reject non-finite input, but a filter must never turn NaN into a sign.
+  const double nan = std::nan("");
+  const double a[3] = {nan, 0, 0}, b[3] = {1, 0, 0}, c[3] = {0, 1, 0}, d[3] = {0, 0, 1};
+  const double e[3] = {0.2, 0.2, 0.2};
+  EXPECT_EQ(fast::insphere_sign(a, b, c, d, e), 0);
+  EXPECT_EQ(fast::insphere_sign(b, c, d, e, a), 0);
+  EXPECT_EQ(fast::orient3d_sign(a, b, c, d), 0);
+}
+
 TEST(FastPredicates, AbstainOrAgreeOnDegenerateInputs) {
   Counts o3, is;
   check_points(1.0, true, 11, o3, is);
