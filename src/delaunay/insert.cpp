@@ -248,6 +248,9 @@ InsertResult Inserter::insert(VertexId v, TetId start) {
     for (int c = 0; c < 4; ++c)
       if (same_point(mesh_.point(w[c]), p)) return {start, w[c]};
   }
+  // An owned inserter's stamp range is finite: once it is used up, every point waits for the
+  // one-thread pass (never reached in practice: 2^29 attempts a part).
+  if (own_.part && in_stamp_ + 4 > own_.stamp_end) return {start, -1, true};
   in_stamp_ += 2;
   if (in_stamp_ >= kStampLimit) {
     // Owned stamps start far below the limit (parallel_insert.cpp), so only the sole inserter

@@ -39,6 +39,7 @@ struct Ownership {
   std::uint32_t* stamps = nullptr;  // shared stamp array: parts touch disjoint tets
   std::size_t stamp_capacity = 0;   // tet ids below this have a stamp (all the cursor gives)
   std::uint32_t first_stamp = 0;    // this inserter's stamps start here (disjoint ranges)
+  std::uint32_t stamp_end = 0;      // owned mode: and stay below this (then points are deferred)
   TetMesh::SlotCursor* cursor = nullptr;  // this inserter's fresh slots and free list
 };
 
@@ -75,6 +76,7 @@ class Inserter {
 
   bool in_conflict(TetId t, const double* p) const;
   bool ghost_in_conflict(TetId t, const double* p) const;
+  // t belongs to this inserter's part (a ghost tet too, when its hull face does).
   bool owned(TetId t) const {
     const VertexId* v = mesh_.vertices(t);
     const std::uint8_t* part = own_.part;

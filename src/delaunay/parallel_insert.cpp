@@ -11,11 +11,14 @@
 namespace tetmesh::delaunay {
 namespace {
 
-// Stamps of part k start at (k + 1) * kStampRange: the ranges never meet (an inserter uses
-// two stamps a point, and there are fewer than 2^29 tets, so fewer points), and both stay far
-// below the value at which an inserter would clear them.
+// Stamps of part k start at (k + 1) * kStampRange and stay below the next range (an inserter
+// uses two stamps an attempt and defers every point once its range is used up: Ownership::
+// stamp_end), so the ranges never meet, and both stay far below the value at which an
+// inserter would clear them.
 constexpr std::uint32_t kStampRange = std::uint32_t{1} << 30;
 
+// A live *real* tet of the part: a walk start (unlike Inserter::owned, which also takes the
+// part's ghost tets, no walk may start from a ghost).
 bool owned_by(const TetMesh& mesh, TetId t, const std::uint8_t* part, std::uint8_t mask,
               std::uint8_t me) {
   if (t < 0 || mesh.is_dead(t)) return false;
@@ -85,6 +88,7 @@ TwoPartResult insert_two_parts(TetMesh& mesh, const TwoPartJob& job,
     own.stamps = job.stamps;
     own.stamp_capacity = two_part_stamp_capacity(mesh, job.chunks_per_part);
     own.first_stamp = 2 + (k + 1u) * kStampRange;
+    own.stamp_end = own.first_stamp + kStampRange - 2;
     own.cursor = &parts[k].cursor;
     parts[k].inserter = std::make_unique<Inserter>(mesh, own);
     parts[k].cursor.next_chunk = base + k;
