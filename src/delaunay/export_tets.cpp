@@ -80,12 +80,14 @@ void export_impl(const TetMesh& mesh, TetMesh* release, unsigned threads, std::v
         for (int c = 0; c < 4; ++c) tets[4 * row + c] = v[c];
         if (neighbors) {
           for (int c = 0; c < 4; ++c)
-            (*neighbors)[4 * row + c] = index[static_cast<std::size_t>(tet_of(mesh.neighbor(id, c)))];
+            (*neighbors)[4 * row + c] =
+                index[static_cast<std::size_t>(tet_of(mesh.neighbor(id, c)))];
         } else {
           // A hull face's neighbour is a ghost tet: among live tets, exactly those without a row.
           unsigned mask = 0;
           for (int c = 0; c < 4; ++c)
-            mask |= (index[static_cast<std::size_t>(tet_of(mesh.neighbor(id, c)))] < 0 ? 1u : 0u) << c;
+            mask |= (index[static_cast<std::size_t>(tet_of(mesh.neighbor(id, c)))] < 0 ? 1u : 0u)
+                    << c;
           (*hull_faces)[row] = static_cast<std::uint8_t>(mask);
         }
       }

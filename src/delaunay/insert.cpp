@@ -40,7 +40,8 @@ void Inserter::prepare_stamps() {
 inline bool Inserter::in_conflict(TetId t, const double* p) const {
   const VertexId* v = mesh_.vertices(t);
   if ((v[0] | v[1] | v[2] | v[3]) < 0) return ghost_in_conflict(t, p);  // only the ghost is < 0
-  return in_sphere(mesh_.point(v[0]), mesh_.point(v[1]), mesh_.point(v[2]), mesh_.point(v[3]), p) > 0;
+  const double* a = mesh_.point(v[0]);
+  return in_sphere(a, mesh_.point(v[1]), mesh_.point(v[2]), mesh_.point(v[3]), p) > 0;
 }
 
 bool Inserter::ghost_in_conflict(TetId t, const double* p) const {

@@ -3,11 +3,12 @@
 
 #include <algorithm>
 #include <cmath>
-#include <thread>
 #include <string>
+#include <thread>
 
 #include "delaunay/build_delaunay.h"
 #include "delaunay/export_tets.h"
+#include "output/faces.h"
 #include "output/point_set_output.h"
 #include "tetmesh/error.h"
 
@@ -54,8 +55,9 @@ MeshData mesh_point_set(const Options& options, const MeshData& in, const LogSin
   std::vector<int> tets, neighbors;
   std::vector<std::uint8_t> hull_mask;  // instead of neighbors when no output needs them
   // Two threads for big meshes when there are two cores (the arrays are the same either way).
-  const unsigned threads =
-      in.num_points() >= BuildOptions{}.parallel_min ? std::min(2u, std::thread::hardware_concurrency()) : 1;
+  const unsigned threads = in.num_points() >= BuildOptions{}.parallel_min
+                               ? std::min(2u, std::thread::hardware_concurrency())
+                               : 1;
   std::size_t hull_faces = 0;
   if (output::needs_neighbors(options)) {
     export_and_release_tets(dt.mesh, tets, neighbors, threads);
@@ -63,7 +65,7 @@ MeshData mesh_point_set(const Options& options, const MeshData& in, const LogSin
   } else {
     export_and_release_tets(dt.mesh, tets, hull_mask, threads);
     for (std::uint8_t m : hull_mask)
-      hull_faces += static_cast<std::size_t>((m & 1) + (m >> 1 & 1) + (m >> 2 & 1) + (m >> 3 & 1));
+      hull_faces += static_cast<std::size_t>(output::hull_face_count(m));
   }
   const std::size_t num_tets = tets.size() / 4;
   const std::size_t vertices = in.num_points() - duplicates;

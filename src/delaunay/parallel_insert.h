@@ -4,8 +4,8 @@
 // hull) is deferred. The BRIO rounds run one after the other, and the cut alternates between
 // the curve's middle and its quarters, so the coarse tets that straddled one round's cut lie
 // inside a part in the next one: the points deferred in a round are retried first in the next,
-// two extra rounds retry the last round's, and those left then are inserted by one inserter. The Delaunay
-// tetrahedralization with symbolic perturbation is unique, so the tets are those of the
+// two extra rounds retry the last round's, and those left then are inserted by one inserter. The
+// Delaunay tetrahedralization with symbolic perturbation is unique, so the tets are those of the
 // sequential build. Read for ideas: Marot, Pellerin, Remacle, "One machine, one minute, three
 // billion tetrahedra" (IJNME 2019).
 //

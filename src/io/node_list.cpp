@@ -8,9 +8,9 @@
 
 #include "io/format_checks.h"
 #include "io/point_lines_scan.h"
-#include "memory/huge_pages.h"
-#include "io/write_text_file.h"
 #include "io/text_writer.h"
+#include "io/write_text_file.h"
+#include "memory/huge_pages.h"
 #include "tetmesh/error.h"
 
 namespace tetmesh::io::detail {
@@ -179,8 +179,9 @@ void write_node_list(StreamingTextFile& file, const std::vector<double>& points,
                      const std::string& path) {
   const PointLines lines =
       start_node_list(file.text(), points, num_attributes, attributes, markers, w, path);
-  write_lines(file, points.size() / 3, lines.line_room(),
-              [&](std::size_t begin, std::size_t end, char* p) { return lines.put(begin, end, p); });
+  write_lines(
+      file, points.size() / 3, lines.line_room(),
+      [&](std::size_t begin, std::size_t end, char* p) { return lines.put(begin, end, p); });
 }
 
 }  // namespace tetmesh::io::detail

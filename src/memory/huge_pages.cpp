@@ -25,11 +25,11 @@ void advise_huge_pages(const void* begin, std::size_t bytes) {
 }
 
 void* allocate_huge(std::size_t bytes) {
-  void* p = ::operator new(bytes, std::align_val_t{kHugePageBytes});
+  void* p = ::operator new (bytes, std::align_val_t{kHugePageBytes});
   advise_huge_pages(p, bytes);
   return p;
 }
 
-void free_huge(void* p) noexcept { ::operator delete(p, std::align_val_t{kHugePageBytes}); }
+void free_huge(void* p) noexcept { ::operator delete (p, std::align_val_t{kHugePageBytes}); }
 
 }  // namespace tetmesh::memory

@@ -33,7 +33,7 @@ void build_hull_faces(const std::vector<int>& tets, const std::vector<std::uint8
   trifaces.clear();
   markers.clear();
   std::size_t count = 0;
-  for (std::uint8_t mask : hull_faces) count += static_cast<std::size_t>((mask & 1) + (mask >> 1 & 1) + (mask >> 2 & 1) + (mask >> 3 & 1));
+  for (std::uint8_t mask : hull_faces) count += static_cast<std::size_t>(hull_face_count(mask));
   trifaces.reserve(3 * count);
   markers.assign(count, 1);
   for (std::size_t t = 0; t < hull_faces.size(); ++t) {

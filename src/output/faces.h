@@ -18,6 +18,11 @@ constexpr int kFaceCorners[4][3] = {{1, 3, 2}, {0, 2, 3}, {0, 3, 1}, {0, 1, 2}};
 void build_faces(const std::vector<int>& tets, const std::vector<int>& neighbors, bool all_faces,
                  std::vector<int>& trifaces, std::vector<int>& markers);
 
+// Faces in a hull mask (bit f: face f of the tet is on the hull).
+inline int hull_face_count(std::uint8_t mask) {
+  return (mask & 1) + (mask >> 1 & 1) + (mask >> 2 & 1) + (mask >> 3 & 1);
+}
+
 // The boundary faces only (marker 1), from a hull mask per tet (bit f: face f is on the hull)
 // instead of neighbours; the same faces in the same order as build_faces without all_faces.
 void build_hull_faces(const std::vector<int>& tets, const std::vector<std::uint8_t>& hull_faces,

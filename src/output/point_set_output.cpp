@@ -26,8 +26,9 @@ std::vector<int> copy_points(const MeshData& in, const std::vector<int>& duplica
     memory::reserve_huge(out.points, 3 * n);
     out.points.assign(in.points.begin(), in.points.begin() + static_cast<std::ptrdiff_t>(3 * n));
     if (has_attributes)
-      out.point_attributes.assign(in.point_attributes.begin(),
-                                  in.point_attributes.begin() + static_cast<std::ptrdiff_t>(na * n));
+      out.point_attributes.assign(
+          in.point_attributes.begin(),
+          in.point_attributes.begin() + static_cast<std::ptrdiff_t>(na * n));
     return {};
   }
   std::vector<int> new_id(n, -1);
@@ -48,7 +49,8 @@ std::vector<int> copy_points(const MeshData& in, const std::vector<int>& duplica
 }  // namespace
 
 MeshData build_point_set_output(const Options& options, const MeshData& in, std::vector<int> tets,
-                                std::vector<int> neighbors, const std::vector<std::uint8_t>& hull_faces,
+                                std::vector<int> neighbors,
+                                const std::vector<std::uint8_t>& hull_faces,
                                 const std::vector<int>& duplicate_of) {
   MeshData out;
   out.first_number = options.zero_index ? 0 : in.first_number;
@@ -70,7 +72,8 @@ MeshData build_point_set_output(const Options& options, const MeshData& in, std:
   if (in.point_markers.size() == in.num_points())
     for (std::size_t i = 0; i < in.num_points(); ++i) {
       const int id = new_id.empty() ? static_cast<int>(i) : new_id[i];
-      if (id >= 0 && in.point_markers[i] != 0) out.point_markers[static_cast<std::size_t>(id)] = in.point_markers[i];
+      if (id >= 0 && in.point_markers[i] != 0)
+        out.point_markers[static_cast<std::size_t>(id)] = in.point_markers[i];
     }
 
   EdgeTable edge_table;

@@ -19,7 +19,8 @@ namespace tetmesh::output {
 // edges with markers with -e; neighbours with -n; 10-node tets with -o2. first_number is the
 // input's, or 0 with -z.
 MeshData build_point_set_output(const Options& options, const MeshData& in, std::vector<int> tets,
-                                std::vector<int> neighbors, const std::vector<std::uint8_t>& hull_faces,
+                                std::vector<int> neighbors,
+                                const std::vector<std::uint8_t>& hull_faces,
                                 const std::vector<int>& duplicate_of);
 
 // True when the switches ask for an output built from tet neighbours (-n, -f, -e, -o2).

@@ -76,7 +76,8 @@ std::vector<std::uint32_t> reference_order(const std::vector<double>& p, std::ui
   const std::vector<std::size_t> starts = brio_rounds(n);
   for (std::size_t k = 0; k + 1 < starts.size(); ++k) {
     std::vector<std::pair<std::uint64_t, std::uint32_t>> round;
-    for (std::size_t i = starts[k]; i < starts[k + 1]; ++i) round.push_back({keys[order[i]], order[i]});
+    for (std::size_t i = starts[k]; i < starts[k + 1]; ++i)
+      round.push_back({keys[order[i]], order[i]});
     std::sort(round.begin(), round.end());
     for (std::size_t i = starts[k]; i < starts[k + 1]; ++i) order[i] = round[i - starts[k]].second;
   }
