@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <ostream>
 #include <string>
 #include <utility>
 #include <vector>
@@ -97,6 +98,11 @@ struct NamedPoints {
   std::string name;
   std::vector<double> points;
 };
+
+// GoogleTest prints a parameter with this (instead of dumping its bytes into the test log).
+inline void PrintTo(const NamedPoints& set, std::ostream* os) {
+  *os << set.name << " (" << set.points.size() / 3 << " points)";
+}
 
 // The families every property test runs over (sizes keep each binary within seconds).
 inline std::vector<NamedPoints> test_point_sets() {
