@@ -26,7 +26,10 @@ void* allocate_huge(std::size_t bytes);
 void free_huge(void* p) noexcept;
 
 // v.reserve(n), then the hint on the new storage: the elements resize() or push_back() later
-// add land on huge pages. Use it on vectors that are about to grow big from empty.
+// add land on huge pages. Use it on vectors that are about to grow big from empty. A vector
+// below the allocator's mmap threshold (glibc: up to 32 MiB once it has raised it) may sit in
+// the ordinary heap; the mark then outlives the vector on that range, which can only make later
+// allocations there use huge pages too (memory, never results).
 template <class T>
 void reserve_huge(std::vector<T>& v, std::size_t n) {
   if (n <= v.capacity()) return;
