@@ -36,7 +36,9 @@ void expect_padded(long long v, int width) {
 
 TEST(LineWriting, PaddedIntegersAtEveryDigitCountAndWidth) {
   std::vector<long long> values = {0, LLONG_MIN, LLONG_MAX, INT_MIN, INT_MAX};
-  for (long long p = 1; p <= 1000000000000000000ll; p *= 10) {
+  for (int e = 0; e <= 18; ++e) {  // p = 10^e; 9 * 10^18 still fits a long long
+    long long p = 1;
+    for (int k = 0; k < e; ++k) p *= 10;
     for (long long v : {p - 1, p, p + 1, 2 * p - 1, 9 * p}) {
       values.push_back(v);
       values.push_back(-v);

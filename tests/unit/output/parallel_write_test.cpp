@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <filesystem>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -50,7 +52,12 @@ TEST(ParallelWrite, BigEleAndNodeMatchTheOneThreadLinesAndReadBack) {
   small.points.resize(3 * 60000);
   small.point_markers.resize(60000);
   small.tets.resize(4 * 60000);
-  const std::string dir = ::testing::TempDir();
+  // A folder of its own: several test runs may share /tmp at once.
+  const std::filesystem::path folder =
+      std::filesystem::temp_directory_path() /
+      ("tetmesh_parallel_write_" + std::to_string(std::random_device{}()));
+  std::filesystem::create_directories(folder);
+  const std::string dir = folder.string() + "/";
   const io::WriteOptions w;
   io::write_node(dir + "big.node", big, w);
   io::write_ele(dir + "big.ele", big, w);
@@ -65,7 +72,7 @@ TEST(ParallelWrite, BigEleAndNodeMatchTheOneThreadLinesAndReadBack) {
   EXPECT_EQ(back.point_markers, big.point_markers);
   io::read_ele(dir + "big.ele", back);
   EXPECT_EQ(back.tets, big.tets);
-  for (const char* f : {"big.node", "big.ele", "small.node", "small.ele"}) std::remove((dir + f).c_str());
+  std::filesystem::remove_all(folder);
 }
 
 }  // namespace
