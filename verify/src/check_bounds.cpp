@@ -3,7 +3,6 @@
 //   region_volume      every tet of a region <= the region's maximum volume (-a with regions)
 //   facet_area         every face on a facet with a .var area bound <= that bound
 //   segment_length     every mesh edge on a segment with a .var length bound <= that bound
-#include <cstdio>
 #include <string>
 
 #include "checks.h"
@@ -11,12 +10,6 @@
 
 namespace tetverify {
 namespace {
-
-std::string number(double x) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.9g", x);
-  return buf;
-}
 
 CheckResult start(const std::string& name) {
   CheckResult r;
@@ -46,7 +39,8 @@ CheckResult check_tet_volume_bounds(Context& ctx) {
     ++tested;
     if (tet_volume_ok(ctx, t, bound, &volume)) continue;
     ++over;
-    out.tet(ctx, t, "volume " + number(volume) + " exceeds its .vol bound " + number(bound));
+    out.tet(ctx, t,
+            "volume " + number_text(volume) + " exceeds its .vol bound " + number_text(bound));
   }
   r.counts = {{"tets_bounded", tested}, {"over_bound", over}};
   return r;
@@ -75,8 +69,9 @@ CheckResult check_region_volume(Context& ctx) {
     double volume = 0;
     if (tet_volume_ok(ctx, t, bound[c], &volume)) continue;
     ++over;
-    out.tet(ctx, t, "volume " + number(volume) + " exceeds the bound " + number(bound[c]) +
-                        " of region point " + ctx.label(by[c]));
+    out.tet(ctx, t,
+            "volume " + number_text(volume) + " exceeds the bound " + number_text(bound[c]) +
+                " of region point " + ctx.label(by[c]));
   }
   r.counts = {{"tets_bounded", tested}, {"over_bound", over}};
   return r;
@@ -109,8 +104,8 @@ CheckResult check_facet_area(Context& ctx) {
         continue;
       ++over;
       out.face(ctx, -1, v,
-               "area " + number(area) + " on facet " + ctx.label(static_cast<long long>(f)) +
-                   " exceeds its .var bound " + number(bound));
+               "area " + number_text(area) + " on facet " + ctx.label(static_cast<long long>(f)) +
+                   " exceeds its .var bound " + number_text(bound));
     }
   }
   r.counts = {{"faces_bounded", tested}, {"over_bound", over}};
@@ -144,7 +139,7 @@ CheckResult check_segment_length(Context& ctx) {
           continue;
         ++over;
         out.edge(ctx, s.chain[i], s.chain[i + 1],
-                 "length " + number(length) + " exceeds the .var bound " + number(bound));
+                 "length " + number_text(length) + " exceeds the .var bound " + number_text(bound));
       }
       break;  // the same segment may be an edge of several facets
     }

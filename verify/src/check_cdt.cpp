@@ -5,7 +5,6 @@
 #include <string>
 
 #include "checks.h"
-#include "exact_geometry.h"
 
 namespace tetverify {
 
@@ -16,37 +15,12 @@ CheckResult check_constrained_delaunay(Context& ctx) {
   CheckResult r;
   r.name = "constrained_delaunay";
   Offenders out(r, ctx.request().max_offenders);
-  const MeshTopology& topo = ctx.topology();
-  const PlcFacets& plc = ctx.plc();
-  long long tested = 0, constraints = 0, cospherical = 0, skipped = 0;
-  for (std::size_t tf = 0; tf < topo.partner.size(); ++tf) {
-    int p = topo.partner[tf];
-    if (p < static_cast<int>(tf)) continue;  // boundary, crowded, or seen from the other side
-    if (plc.is_constraint(static_cast<int>(tf))) {
-      ++constraints;
-      continue;
-    }
-    std::size_t t = tf / 4, u = static_cast<std::size_t>(p) / 4;
-    if (ctx.tet_sign[t] <= 0 || ctx.tet_sign[u] <= 0) {
-      ++skipped;
-      continue;
-    }
-    const int* c = ctx.tet(t);
-    int apex = ctx.tet(u)[p % 4];
-    int s = exact::insphere(ctx.point(c[0]), ctx.point(c[1]), ctx.point(c[2]), ctx.point(c[3]),
-                            ctx.point(apex));
-    ++tested;
-    if (s == 0) ++cospherical;
-    if (s > 0)
-      out.face(ctx, -1, outward_face(ctx.mesh(), static_cast<int>(tf)),
-               "on no facet and not locally Delaunay: point " + ctx.label(apex) + " of tet " +
-                   ctx.label(u) + " is inside the circumsphere of tet " + ctx.label(t),
-               {c[tf % 4], apex});
-  }
-  r.counts = {{"interior_faces_tested", tested},
-              {"constraint_faces", constraints},
-              {"cospherical", cospherical},
-              {"skipped_not_positive", skipped}};
+  const LocalDelaunayCounts n =
+      local_delaunay_faces(ctx, out, "on no facet and not locally Delaunay", &ctx.plc());
+  r.counts = {{"interior_faces_tested", n.tested},
+              {"constraint_faces", n.constraints},
+              {"cospherical", n.cospherical},
+              {"skipped_not_positive", n.skipped_not_positive}};
   return r;
 }
 

@@ -10,19 +10,12 @@
 // when their total area equals the region's (compared in exact rationals). A mesh edge or
 // face crossing the facet transversally would split a covering face, so it cannot happen
 // either: with validity, passing both checks proves the facet is a union of mesh faces.
-#include <cstdio>
 #include <string>
 
 #include "checks.h"
 
 namespace tetverify {
 namespace {
-
-std::string number(double x) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.9g", x);
-  return buf;
-}
 
 std::string facet_name(const Context& ctx, int f) { return "facet " + ctx.label(f); }
 
@@ -70,8 +63,8 @@ CheckResult check_conformity(Context& ctx) {
     ++uncovered;
     out.item("facet", static_cast<long long>(f), facet_corners(ctx, f),
              "the " + std::to_string(plc.facet_faces[f].size()) + " mesh faces on it cover area " +
-                 number(covered) + (cmp < 0 ? " < " : " > ") + "its area " + number(area) +
-                 " (exact comparison)");
+                 number_text(covered) + (cmp < 0 ? " < " : " > ") + "its area " +
+                 number_text(area) + " (exact comparison)");
   }
   for (const auto& [tf, f] : plc.straddling)
     out.face(ctx, -1, outward_face(ctx.mesh(), tf),

@@ -10,41 +10,51 @@
 
 namespace tetverify {
 
-CheckResult check_delaunay(Context& ctx) {
-  if (!ctx.indices_ok) return not_applicable("delaunay", "indices are invalid");
-  CheckResult r;
-  r.name = "delaunay";
-  Offenders out(r, ctx.request().max_offenders);
+LocalDelaunayCounts local_delaunay_faces(Context& ctx, Offenders& out, const std::string& failure,
+                                         const PlcFacets* plc) {
   const MeshTopology& topo = ctx.topology();
-  long long tested = 0, cospherical = 0, skipped = 0;
+  LocalDelaunayCounts n;
   for (std::size_t tf = 0; tf < topo.partner.size(); ++tf) {
     int p = topo.partner[tf];
     if (p < static_cast<int>(tf)) continue;  // boundary, crowded, or seen from the other side
+    if (plc && plc->is_constraint(static_cast<int>(tf))) {
+      ++n.constraints;
+      continue;
+    }
     std::size_t t = tf / 4, u = static_cast<std::size_t>(p) / 4;
     if (ctx.tet_sign[t] <= 0 || ctx.tet_sign[u] <= 0) {
-      ++skipped;  // orientation reports these tets; their spheres have no inside
+      ++n.skipped_not_positive;  // orientation reports these tets; their spheres have no inside
       continue;
     }
     const int* c = ctx.tet(t);
     int apex = ctx.tet(u)[p % 4];
     int s = exact::insphere(ctx.point(c[0]), ctx.point(c[1]), ctx.point(c[2]), ctx.point(c[3]),
                             ctx.point(apex));
-    ++tested;
-    if (s == 0) ++cospherical;
+    ++n.tested;
+    if (s == 0) ++n.cospherical;
     if (s > 0) {
       // The 5 points of the failed test: the face, then the apexes of t and u.
       std::array<int, 3> f = outward_face(ctx.mesh(), static_cast<int>(tf));
       out.face(ctx, -1, f,
-               "not locally Delaunay: point " + ctx.label(apex) + " of tet " + ctx.label(u) +
+               failure + ": point " + ctx.label(apex) + " of tet " + ctx.label(u) +
                    " is inside the circumsphere of tet " + ctx.label(t),
                {c[tf % 4], apex});
     }
   }
-  ctx.cospherical_faces = cospherical;
-  r.counts = {{"interior_faces_tested", tested},
-              {"cospherical", cospherical},
-              {"skipped_not_positive", skipped}};
-  if (skipped > 0) r.note = "faces of flat or negative tets were not tested";
+  return n;
+}
+
+CheckResult check_delaunay(Context& ctx) {
+  if (!ctx.indices_ok) return not_applicable("delaunay", "indices are invalid");
+  CheckResult r;
+  r.name = "delaunay";
+  Offenders out(r, ctx.request().max_offenders);
+  const LocalDelaunayCounts n = local_delaunay_faces(ctx, out, "not locally Delaunay", nullptr);
+  ctx.cospherical_faces = n.cospherical;
+  r.counts = {{"interior_faces_tested", n.tested},
+              {"cospherical", n.cospherical},
+              {"skipped_not_positive", n.skipped_not_positive}};
+  if (n.skipped_not_positive > 0) r.note = "faces of flat or negative tets were not tested";
   return r;
 }
 

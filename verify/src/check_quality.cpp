@@ -1,7 +1,6 @@
 // radius_edge: circumradius <= q * shortest edge for every tet, compared exactly
 // (R^2 <= q^2 L^2 in rationals); max_volume: every tet's volume <= a, exactly.
 #include <algorithm>
-#include <sstream>
 #include <string>
 
 #include "checks.h"
@@ -9,13 +8,6 @@
 
 namespace tetverify {
 namespace {
-
-std::string number(double x) {
-  std::ostringstream s;
-  s.precision(9);
-  s << x;
-  return s.str();
-}
 
 // Runs `holds(a, b, c, d, bound, &measure)` on every positive tet.
 template <class Test>
@@ -40,10 +32,10 @@ CheckResult bound_check(Context& ctx, const std::string& name, const std::string
     worst = std::max(worst, value);
     if (!ok) {
       ++over;
-      out.tet(ctx, t, measure + " " + number(value) + " exceeds " + number(bound));
+      out.tet(ctx, t, measure + " " + number_text(value) + " exceeds " + number_text(bound));
     }
   }
-  r.note = "largest " + measure + " " + number(worst) + ", bound " + number(bound);
+  r.note = "largest " + measure + " " + number_text(worst) + ", bound " + number_text(bound);
   r.counts = {{"tets_tested", tested}, {"over_bound", over}, {"skipped_not_positive", skipped}};
   return r;
 }

@@ -2,19 +2,12 @@
 // containing each region point carries that point's attribute; with -AA every region has a
 // distinct nonzero attribute. holes: no tet contains a hole point (closed tets, exact).
 #include <map>
-#include <cstdio>
 #include <string>
 
 #include "checks.h"
 
 namespace tetverify {
 namespace {
-
-std::string number(double x) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.17g", x);
-  return buf;
-}
 
 std::vector<double> xyz(const double* p) { return {p[0], p[1], p[2]}; }
 
@@ -76,8 +69,8 @@ CheckResult check_regions(Context& ctx) {
     if (c < 0 || attr(t) == expected[c]) continue;
     ++wrong;
     out.tet(ctx, t,
-            "attribute " + number(attr(t)) + ", but its region has attribute " +
-                number(expected[c]) +
+            "attribute " + number_text(attr(t), 17) + ", but its region has attribute " +
+                number_text(expected[c], 17) +
                 (given_by[c] >= 0 ? " (region point " + ctx.label(given_by[c]) + ")"
                                   : " (most of its tets)"));
   }
@@ -92,8 +85,9 @@ CheckResult check_regions(Context& ctx) {
         out.tet(ctx, first, "region has attribute 0 (with -AA every region has a nonzero one)");
       } else if (!owner.emplace(expected[c], c).second) {
         ++clashes;
-        out.tet(ctx, first, "region shares attribute " + number(expected[c]) +
-                                " with another region (with -AA they are distinct)");
+        out.tet(ctx, first,
+                "region shares attribute " + number_text(expected[c], 17) +
+                    " with another region (with -AA they are distinct)");
       }
     }
   }
@@ -120,8 +114,9 @@ CheckResult check_holes(Context& ctx) {
     for (int t : plc.hole_tets[h])
       out.tet(ctx, static_cast<std::size_t>(t),
               "contains hole point " + ctx.label(static_cast<long long>(h)) + " (" +
-                  number(ctx.input()->holes[3 * h]) + ", " + number(ctx.input()->holes[3 * h + 1]) +
-                  ", " + number(ctx.input()->holes[3 * h + 2]) + ")");
+                  number_text(ctx.input()->holes[3 * h], 17) + ", " +
+                  number_text(ctx.input()->holes[3 * h + 1], 17) + ", " +
+                  number_text(ctx.input()->holes[3 * h + 2], 17) + ")");
   }
   r.counts = {{"holes", static_cast<long long>(plc.hole_tets.size())}, {"holes_with_tets", filled}};
   return r;

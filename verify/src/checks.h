@@ -2,10 +2,32 @@
 // earlier ones stored in the Context). Each file check_<name>.cpp holds one group.
 #pragma once
 
+#include <cstdio>
+#include <string>
+
 #include "context.h"
 #include "tetverify/check_result.h"
 
 namespace tetverify {
+
+// Shared by the checks' messages: x with `digits` significant digits ("%g" style).
+inline std::string number_text(double x, int digits = 9) {
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.*g", digits, x);
+  return buf;
+}
+
+// Counts of local_delaunay_faces().
+struct LocalDelaunayCounts {
+  long long tested = 0, cospherical = 0, skipped_not_positive = 0, constraints = 0;
+};
+
+// The exact local Delaunay test of every interior face whose two tets are positive (the apex of
+// one strictly inside the other's circumsphere is an offender, its message starting with
+// `failure`). With `plc`, faces on input facets are constraints and are only counted.
+// Used by delaunay (check_delaunay.cpp) and constrained_delaunay (check_cdt.cpp).
+LocalDelaunayCounts local_delaunay_faces(Context& ctx, Offenders& out, const std::string& failure,
+                                         const PlcFacets* plc);
 
 // validity (check_indices.cpp, check_orientation.cpp, check_faces.cpp, check_boundary.cpp,
 // check_volume.cpp)
