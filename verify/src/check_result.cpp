@@ -18,6 +18,14 @@ std::string shortest(double x) {
   return buf;
 }
 
+std::string json_number(double x) { return std::isfinite(x) ? shortest(x) : "null"; }
+
+std::string status(const CheckResult& r) {
+  return !r.applicable ? "SKIP" : (r.passed ? "PASS" : "FAIL");
+}
+
+}  // namespace
+
 std::string json_string(const std::string& s) {
   std::string out = "\"";
   for (char c : s) {
@@ -34,14 +42,6 @@ std::string json_string(const std::string& s) {
   }
   return out + "\"";
 }
-
-std::string json_number(double x) { return std::isfinite(x) ? shortest(x) : "null"; }
-
-std::string status(const CheckResult& r) {
-  return !r.applicable ? "SKIP" : (r.passed ? "PASS" : "FAIL");
-}
-
-}  // namespace
 
 long long CheckResult::count(const std::string& key) const {
   for (const auto& [k, v] : counts)

@@ -5,6 +5,8 @@
 #include <sstream>
 #include <string>
 
+#include "tetverify/check_result.h"
+
 namespace tetdiff {
 namespace {
 
@@ -31,25 +33,7 @@ void print_indented(std::ostream& out, const std::string& text, const std::strin
     if (!line.empty()) out << indent << line << '\n';
 }
 
-std::string json_string(const std::string& s) {
-  std::string o = "\"";
-  for (char ch : s) {
-    unsigned char c = static_cast<unsigned char>(ch);
-    if (c == '"' || c == '\\') {
-      o += '\\';
-      o += ch;
-    } else if (c == '\n') {
-      o += "\\n";
-    } else if (c < 0x20) {
-      char buf[8];
-      std::snprintf(buf, sizeof buf, "\\u%04x", c);
-      o += buf;
-    } else {
-      o += ch;
-    }
-  }
-  return o + "\"";
-}
+using tetverify::json_string;
 
 std::string json_list(const std::vector<std::string>& v) {
   std::string o = "[";

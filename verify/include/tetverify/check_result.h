@@ -35,6 +35,9 @@ struct CheckResult {
   long long count(const std::string& key) const;  // -1 when absent
 };
 
+// s as a JSON string literal, quotes included (also used by tetdiff's report).
+std::string json_string(const std::string& s);
+
 // "orientation: FAIL (2 of 56 tets) ..." then one indented line per offender.
 std::string to_text(const CheckResult& r, int first_number);
 std::string to_text(const std::vector<CheckResult>& results, int first_number);
