@@ -1,0 +1,30 @@
+#include "plc/plc_text.h"
+
+#include <cstdio>
+#include <cstdlib>
+
+namespace tetmesh::plc {
+
+std::string facet_name(int facet, int first_number) {
+  return "facet " + std::to_string(facet + first_number);
+}
+
+std::string polygon_name(int facet, int polygon, int first_number) {
+  return facet_name(facet, first_number) + " polygon " + std::to_string(polygon + first_number);
+}
+
+std::string short_number(double x) {
+  if (x == 0) return "0";
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.1e", x);  // "3.2e-03", "1.0e-08"
+  std::string text(buffer);
+  std::size_t e = text.find('e');
+  if (e == std::string::npos) return text;  // inf, nan
+  std::string mantissa = text.substr(0, e);
+  if (mantissa.size() >= 2 && mantissa.compare(mantissa.size() - 2, 2, ".0") == 0)
+    mantissa.resize(mantissa.size() - 2);
+  int exponent = std::atoi(text.c_str() + e + 1);
+  return mantissa + "e" + std::to_string(exponent);
+}
+
+}  // namespace tetmesh::plc

@@ -1,0 +1,330 @@
+#include "plc/plc.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <string>
+
+#include "tetmesh/error.h"
+
+namespace tetmesh::plc {
+namespace {
+
+// The unit cube as a .poly file would give it, numbered from 1 (indices stored 0-based).
+MeshData cube() {
+  MeshData m;
+  m.first_number = 1;
+  for (int i = 0; i < 8; ++i)
+    m.points.insert(m.points.end(), {double(i & 1), double((i >> 1) & 1), double(i >> 2)});
+  const int faces[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4},
+                           {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
+  for (const auto& f : faces) m.facets.push_back(Facet{{{f[0], f[1], f[2], f[3]}}, {}});
+  m.facet_markers = {1, 2, 3, 4, 5, 6};
+  return m;
+}
+
+// One facet (numbered 1) of the given polygons over the given points.
+MeshData one_facet(std::vector<double> points, std::vector<std::vector<int>> polygons) {
+  MeshData m;
+  m.first_number = 1;
+  m.points = std::move(points);
+  m.facets.push_back(Facet{std::move(polygons), {}});
+  return m;
+}
+
+const std::vector<double> kSquare = {0, 0, 0, 2, 0, 0, 2, 2, 0, 0, 2, 0};
+
+// The message of the Error{Input} that build_plc throws, or "" when it does not throw.
+std::string refusal(const MeshData& m, double tolerance = 1e-8) {
+  Options options;
+  options.tolerance = tolerance;
+  try {
+    build_plc(m, options);
+  } catch (const Error& e) {
+    EXPECT_EQ(e.kind(), ErrorKind::Input) << e.what();
+    return e.what();
+  }
+  return "";
+}
+
+Plc build(const MeshData& m, double tolerance = 1e-8) {
+  Options options;
+  options.tolerance = tolerance;
+  return build_plc(m, options);
+}
+
+bool has_segment(const Plc& plc, int a, int b) {
+  return std::any_of(plc.segments.begin(), plc.segments.end(), [&](const Segment& s) {
+    return s.a == std::min(a, b) && s.b == std::max(a, b);
+  });
+}
+
+TEST(BuildPlc, CubeIsValidWithTwelveSegments) {
+  Plc plc = build(cube());
+  EXPECT_EQ(plc.num_vertices(), 8u);
+  EXPECT_EQ(plc.duplicate_points, 0u);
+  EXPECT_EQ(plc.first_number, 1);
+  ASSERT_EQ(plc.facets.size(), 6u);
+  ASSERT_EQ(plc.segments.size(), 12u);
+  for (std::size_t i = 0; i < plc.segments.size(); ++i) {
+    const Segment& s = plc.segments[i];
+    EXPECT_LT(s.a, s.b);
+    if (i > 0) {
+      const Segment& r = plc.segments[i - 1];
+      EXPECT_TRUE(r.a < s.a || (r.a == s.a && r.b < s.b));
+    }
+    EXPECT_EQ(s.facets.size(), 2u);  // every cube edge bounds two faces
+  }
+  for (int f = 0; f < 6; ++f) {
+    EXPECT_EQ(plc.facets[f].marker, f + 1);
+    EXPECT_EQ(plc.facets[f].input_facet, f);
+    EXPECT_EQ(plc.facets[f].polygons, cube().facets[f].polygons);
+  }
+  // Faces 0 and 1 lie in z = const, faces 2-3 in y = const, faces 4-5 in x = const.
+  const int axis[6] = {2, 2, 1, 1, 0, 0};
+  for (int f = 0; f < 6; ++f) {
+    EXPECT_EQ(plc.facets[f].drop_axis, axis[f]);
+    const auto& t = plc.facets[f].plane;
+    EXPECT_TRUE(t[0] != t[1] && t[1] != t[2] && t[0] != t[2]);
+    for (int v : t) {
+      const auto& poly = plc.facets[f].polygons[0];
+      EXPECT_NE(std::find(poly.begin(), poly.end(), v), poly.end());
+    }
+  }
+}
+
+TEST(BuildPlc, ExactDuplicatesAreMerged) {
+  MeshData m = cube();
+  m.points.insert(m.points.end(), {0, 0, 0});   // point 9 = point 1
+  m.points.insert(m.points.end(), {-0.0, 1, 1});  // point 10 = point 7 (0, 1, 1)
+  m.facets[2].polygons[0][0] = 8;               // face 3 uses the copy of point 1
+  m.facets[3].polygons[0][1] = 9;
+  Plc plc = build(m);
+  EXPECT_EQ(plc.num_vertices(), 8u);
+  EXPECT_EQ(plc.duplicate_points, 2u);
+  ASSERT_EQ(plc.vertex_of_input.size(), 10u);
+  EXPECT_EQ(plc.vertex_of_input[8], plc.vertex_of_input[0]);
+  EXPECT_EQ(plc.vertex_of_input[9], plc.vertex_of_input[6]);
+  EXPECT_EQ(plc.input_of_vertex[plc.vertex_of_input[8]], 0);
+  EXPECT_EQ(plc.facets[2].polygons[0][0], plc.vertex_of_input[0]);
+  EXPECT_EQ(plc.segments.size(), 12u);
+}
+
+TEST(BuildPlc, HolesRegionsAndFacetHolesAreCopied) {
+  MeshData m = cube();
+  m.holes = {5, 5, 5};
+  m.regions = {0.5, 0.5, 0.5, 7, 0.1};
+  m.facets[0].holes = {0.5, 0.5, 0};
+  Plc plc = build(m);
+  EXPECT_EQ(plc.holes, m.holes);
+  EXPECT_EQ(plc.regions, m.regions);
+  EXPECT_EQ(plc.facets[0].holes, m.facets[0].holes);
+}
+
+TEST(BuildPlc, IndexOutOfRangeIsRefused) {
+  MeshData m = cube();
+  m.facets[1].polygons[0][2] = 98;
+  EXPECT_EQ(refusal(m), "facet 2 polygon 1 refers to point 99; only 8 points exist");
+  m.facets[1].polygons[0][2] = -1;
+  EXPECT_EQ(refusal(m), "facet 2 polygon 1 refers to point 0; only 8 points exist");
+}
+
+TEST(BuildPlc, FacetWithoutPolygonsIsRefused) {
+  MeshData m = cube();
+  m.facets[4].polygons.clear();
+  EXPECT_EQ(refusal(m), "facet 5 has no polygons");
+}
+
+TEST(BuildPlc, NonFiniteCoordinateIsRefused) {
+  MeshData m = cube();
+  m.points[3 * 2 + 1] = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_EQ(refusal(m), "point 3 has a non-finite coordinate");
+}
+
+TEST(BuildPlc, RepeatedCornerIsRefused) {
+  MeshData m = one_facet(kSquare, {{0, 1, 2, 1, 3}});
+  EXPECT_EQ(refusal(m), "facet 1 polygon 1: corner 2 repeats");
+}
+
+TEST(BuildPlc, EdgeOfMergedEndsHasZeroLength) {
+  std::vector<double> points = kSquare;
+  points.insert(points.end(), {2, 0, 0});  // point 5 = point 2
+  MeshData m = one_facet(points, {{0, 1, 4, 2, 3}});
+  EXPECT_EQ(refusal(m), "facet 1 polygon 1: edge 2-5 has zero length");
+  MeshData segment = one_facet(points, {{0, 1, 2, 3}, {1, 4}});
+  EXPECT_EQ(refusal(segment), "facet 1 polygon 2: edge 2-5 has zero length");
+}
+
+TEST(BuildPlc, MergedCornersApartTouch) {
+  std::vector<double> points = kSquare;
+  points.insert(points.end(), {1, 1, 0, 1, 1, 0});  // points 5 and 6 coincide
+  MeshData m = one_facet(points, {{0, 4, 1, 2, 5, 3}});
+  EXPECT_EQ(refusal(m), "facet 1 polygon 1 touches itself: corners 5 and 6 are the same point");
+}
+
+TEST(BuildPlc, CollinearPolygonHasZeroArea) {
+  MeshData m = one_facet({0, 0, 0, 1, 1, 1, 3, 3, 3, 2, 2, 2}, {{0, 1, 2, 3}});
+  EXPECT_EQ(refusal(m), "facet 1 polygon 1 has zero area");
+  MeshData triangle = one_facet({0, 0, 0, 1, 1, 1, 3, 3, 3}, {{0, 2, 1}});
+  EXPECT_EQ(refusal(triangle), "facet 1 polygon 1 has zero area");
+}
+
+TEST(BuildPlc, FacetOfCollinearSegmentsSpansNoPlane) {
+  MeshData m = one_facet({0, 0, 0, 1, 1, 1, 3, 3, 3}, {{0, 1}, {1, 2}});
+  EXPECT_EQ(refusal(m), "facet 1 spans no plane: its points are collinear");
+}
+
+TEST(BuildPlc, BowtieCrossesItself) {
+  MeshData m = one_facet(kSquare, {{0, 1, 3, 2}});
+  EXPECT_EQ(refusal(m), "facet 1 polygon 1 crosses itself: edges 2-4 and 3-1 cross");
+}
+
+TEST(BuildPlc, CornerOnANonAdjacentEdgeTouches) {
+  // Corner 5 (1, 0, 0) lies on edge 1-2 of the same polygon.
+  std::vector<double> points = kSquare;
+  points.insert(points.end(), {1, 0, 0, 1, 1, 0});
+  MeshData m = one_facet(points, {{0, 1, 2, 5, 4, 3}});
+  EXPECT_EQ(refusal(m), "facet 1 polygon 1 touches itself: corner 5 lies on edge 1-2");
+}
+
+TEST(BuildPlc, NeighbouringEdgesFoldingBackTouch) {
+  // Edge 2-5 runs back along edge 1-2: corner 5 lies inside it.
+  std::vector<double> points = kSquare;
+  points.insert(points.end(), {1, 0, 0});
+  MeshData m = one_facet(points, {{0, 1, 4, 2, 3}});
+  EXPECT_EQ(refusal(m), "facet 1 polygon 1 touches itself: corner 5 lies on edge 1-2");
+}
+
+TEST(BuildPlc, SelfTouchIsSeenInAFacetOfAnotherPlane) {
+  // The bowtie in the plane x = y (projection drops x or y): the test is done in the plane.
+  MeshData m = one_facet({0, 0, 0, 2, 2, 0, 2, 2, 2, 0, 0, 2}, {{0, 1, 3, 2}});
+  EXPECT_EQ(refusal(m), "facet 1 polygon 1 crosses itself: edges 2-4 and 3-1 cross");
+}
+
+TEST(BuildPlc, FacetBeyondToleranceIsNotPlanar) {
+  MeshData m = one_facet({0, 0, 0, 2, 0, 0, 2, 2, 0.01, 0, 2, 0}, {{0, 1, 2, 3}});
+  // The plane is of point 1, the one farthest from it (3) and the first best third (2); point
+  // 4 is off it by v / l^3 with v = 0.04 / 6 and l the tetrahedron's average edge length.
+  double l = (2 + 2 + 2 * std::sqrt(4 + 1e-4) + std::sqrt(8 + 1e-4) + std::sqrt(8.0)) / 6;
+  double ratio = 0.04 / 6 / (l * l * l);
+  ASSERT_GT(ratio, 5.65e-4);
+  ASSERT_LT(ratio, 5.75e-4);
+  EXPECT_EQ(refusal(m), "facet 1 is not planar: point 4 is off the plane of points 1 3 2 "
+                        "(relative distance 5.7e-4 > tolerance 1e-8)");
+  EXPECT_EQ(refusal(m, 1e-3), "");  // planar within a looser -T
+}
+
+TEST(BuildPlc, ZeroToleranceRefusesAnyDeviation) {
+  MeshData m = one_facet({0, 0, 0, 2, 0, 0, 2, 2, 1e-300, 0, 2, 0}, {{0, 1, 2, 3}});
+  EXPECT_EQ(refusal(m, 0).rfind("facet 1 is not planar: point 4 is off the plane", 0), 0u);
+}
+
+TEST(BuildPlc, NearlyPlanarFacetBecomesItsTriangles) {
+  MeshData m = one_facet({0, 0, 0, 2, 0, 0, 2, 2, 1e-12, 0, 2, 0}, {{0, 1, 2, 3}});
+  m.facet_markers = {7};
+  Plc plc = build(m);
+  ASSERT_EQ(plc.facets.size(), 2u);
+  for (const PlcFacet& f : plc.facets) {
+    EXPECT_EQ(f.marker, 7);
+    EXPECT_EQ(f.input_facet, 0);
+    ASSERT_EQ(f.polygons.size(), 1u);
+    ASSERT_EQ(f.polygons[0].size(), 3u);
+    std::array<int, 3> corners{f.polygons[0][0], f.polygons[0][1], f.polygons[0][2]};
+    EXPECT_EQ(f.plane, corners);
+  }
+  EXPECT_EQ(plc.segments.size(), 5u);  // four sides and the diagonal
+  const Segment* diagonal = nullptr;
+  for (const Segment& s : plc.segments)
+    if (s.facets.size() == 2) diagonal = &s;
+  ASSERT_NE(diagonal, nullptr);
+  EXPECT_TRUE((diagonal->a == 0 && diagonal->b == 2) || (diagonal->a == 1 && diagonal->b == 3));
+}
+
+TEST(BuildPlc, NearlyPlanarFacetWithHolesIsRefused) {
+  MeshData m = one_facet({0, 0, 0, 2, 0, 0, 2, 2, 1e-12, 0, 2, 0}, {{0, 1, 2, 3}});
+  m.facets[0].holes = {1, 1, 0};
+  EXPECT_EQ(refusal(m), "facet 1 is only nearly planar (point 4 off by 5.7e-14 <= tolerance "
+                        "1e-8) and is not a single polygon; make it exactly planar");
+}
+
+TEST(BuildPlc, VertexInsideAnotherFacetsEdgeSplitsIt) {
+  // A square facet in z = 0 and a triangle in x = 1 standing on the square's edge 1-2 at (1,0,0).
+  MeshData m = one_facet({0, 0, 0, 2, 0, 0, 2, 2, 0, 0, 2, 0, 1, 0, 0, 1, 0, 1, 1, 1, 1},
+                         {{0, 1, 2, 3}});
+  m.facets.push_back(Facet{{{4, 5, 6}}, {}});
+  Plc plc = build(m);
+  ASSERT_EQ(plc.facets.size(), 2u);
+  EXPECT_EQ(plc.facets[0].polygons[0], (std::vector<int>{0, 4, 1, 2, 3}));
+  EXPECT_FALSE(has_segment(plc, 0, 1));
+  EXPECT_TRUE(has_segment(plc, 0, 4));
+  EXPECT_TRUE(has_segment(plc, 4, 1));
+  EXPECT_EQ(plc.segments.size(), 8u);
+}
+
+TEST(BuildPlc, VerticesInsideAnEdgeSplitItInOrder) {
+  // Points 5, 6, 7 lie on edge 3-4 (from (2,2,0) to (0,2,0)), listed out of order; the
+  // polygon walks the edge from 3 to 4, so they go in as x decreases.
+  std::vector<double> points = kSquare;
+  points.insert(points.end(), {0.5, 2, 0, 1.5, 2, 0, 1, 2, 0});
+  MeshData m = one_facet(points, {{0, 1, 2, 3}, {4}, {5}, {6}});
+  Plc plc = build(m);
+  EXPECT_EQ(plc.facets[0].polygons[0], (std::vector<int>{0, 1, 2, 5, 6, 4, 3}));
+  EXPECT_EQ(plc.segments.size(), 7u);
+}
+
+TEST(BuildPlc, SegmentThroughAVertexBecomesAChain) {
+  // A 2-corner polygon across the square from (0,0,0) to (2,2,0) through vertex 5 (1,1,0).
+  std::vector<double> points = kSquare;
+  points.insert(points.end(), {1, 1, 0});
+  MeshData m = one_facet(points, {{0, 1, 2, 3}, {0, 2}, {4}});
+  Plc plc = build(m);
+  const auto& polygons = plc.facets[0].polygons;
+  ASSERT_EQ(polygons.size(), 4u);
+  EXPECT_EQ(polygons[1], (std::vector<int>{0, 4}));
+  EXPECT_EQ(polygons[2], (std::vector<int>{4, 2}));
+  EXPECT_EQ(polygons[3], (std::vector<int>{4}));
+  EXPECT_FALSE(has_segment(plc, 0, 2));
+  EXPECT_EQ(plc.segments.size(), 6u);
+}
+
+TEST(BuildPlc, LooseVertexInsideASegmentSplitsIt) {
+  // Point 9 belongs to no facet but lies on the cube's edge from point 1 to point 2.
+  MeshData m = cube();
+  m.points.insert(m.points.end(), {0.25, 0, 0});
+  Plc plc = build(m);
+  EXPECT_EQ(plc.segments.size(), 13u);
+  EXPECT_FALSE(has_segment(plc, 0, 1));
+  EXPECT_TRUE(has_segment(plc, 0, 8));
+  EXPECT_TRUE(has_segment(plc, 8, 1));
+}
+
+TEST(BuildPlc, NearlyCollinearVertexDoesNotSplit) {
+  // 1e-17 off the edge from (0,2,0) to (2,2,0)... in doubles 2 + 1e-17 == 2, so use y = 2 -
+  // 2^-51, the next double below 2: not on the edge.
+  std::vector<double> points = kSquare;
+  points.insert(points.end(), {1, std::nextafter(2.0, 0.0), 0});
+  MeshData m = one_facet(points, {{0, 1, 2, 3}, {4}});
+  Plc plc = build(m);
+  EXPECT_EQ(plc.facets[0].polygons[0].size(), 4u);
+  EXPECT_EQ(plc.segments.size(), 4u);
+}
+
+// A grid of n x n unit squares in z = 0, each a facet: 4n(n+1)... segments 2n(n+1).
+TEST(BuildPlc, LargeGridOfQuadsFinishes) {
+  const int n = 250;  // 62500 facets
+  MeshData m;
+  for (int j = 0; j <= n; ++j)
+    for (int i = 0; i <= n; ++i) m.points.insert(m.points.end(), {double(i), double(j), 0});
+  auto id = [&](int i, int j) { return j * (n + 1) + i; };
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i)
+      m.facets.push_back(Facet{{{id(i, j), id(i + 1, j), id(i + 1, j + 1), id(i, j + 1)}}, {}});
+  Plc plc = build(m);
+  EXPECT_EQ(plc.facets.size(), std::size_t(n) * n);
+  EXPECT_EQ(plc.segments.size(), 2u * n * (n + 1));
+}
+
+}  // namespace
+}  // namespace tetmesh::plc
