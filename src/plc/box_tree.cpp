@@ -29,7 +29,7 @@ BoxTree::BoxTree(const std::vector<Box>& boxes) {
   if (boxes.empty()) return;
   order_.resize(boxes.size());
   for (std::size_t i = 0; i < boxes.size(); ++i) order_[i] = static_cast<int>(i);
-  nodes_.reserve(2 * (boxes.size() / kLeafSize + 1));
+  nodes_.reserve(boxes.size());  // median splits with leaves of 2..4 boxes: fewer nodes than boxes
   build(boxes);
   leaf_boxes_.resize(boxes.size());
   for (std::size_t s = 0; s < order_.size(); ++s) leaf_boxes_[s] = boxes[order_[s]];

@@ -39,13 +39,13 @@ class BoxTree {
   static constexpr int kLeafSize = 4;
   struct Node {
     Box box;
-    int first = 0;   // leaf: first slot in order_; inner: index of the left child
-    int count = 0;   // leaf: number of boxes; inner: 0 (right child = left child + 1)
+    int first = 0;  // leaf: first slot in order_; inner: index of the left child
+    int count = 0;  // leaf: number of boxes; inner: 0 (right child = left child + 1)
   };
   void build(const std::vector<Box>& boxes);
 
   std::vector<Node> nodes_;
-  std::vector<int> order_;  // box indices, each leaf owning a contiguous range
+  std::vector<int> order_;       // box indices, each leaf owning a contiguous range
   std::vector<Box> leaf_boxes_;  // boxes in order_'s order, for cache-friendly leaf scans
 };
 

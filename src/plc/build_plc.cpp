@@ -41,8 +41,8 @@ void replace_by_triangles(const std::vector<double>& points, const PlcFacet& fac
                                       ") and is not a single polygon; make it exactly planar");
   std::vector<std::array<int, 3>> triangles = ear_clip(points, facet.polygons[0], facet.drop_axis);
   if (triangles.empty())
-    throw Error(ErrorKind::Input, name + " is only nearly planar (" + why +
-                                      ") and cannot be cut into triangles");
+    throw Error(ErrorKind::Input,
+                name + " is only nearly planar (" + why + ") and cannot be cut into triangles");
   for (const auto& t : triangles) {
     PlcFacet piece;
     piece.polygons = {{t[0], t[1], t[2]}};
@@ -84,13 +84,15 @@ Plc build_plc(const MeshData& in, const Options& options) {
     }
 
     std::vector<int> vertices;  // the facet's vertices, first corner first (find_facet_plane)
-    for (const auto& polygon : facet.polygons) vertices.insert(vertices.end(), polygon.begin(), polygon.end());
+    for (const auto& polygon : facet.polygons)
+      vertices.insert(vertices.end(), polygon.begin(), polygon.end());
     std::sort(vertices.begin() + 1, vertices.end());
     vertices.erase(std::unique(vertices.begin() + 1, vertices.end()), vertices.end());
     vertices.erase(std::remove(vertices.begin() + 1, vertices.end(), vertices[0]), vertices.end());
     FacetPlane plane;
     if (!find_facet_plane(plc.points, vertices, plane))
-      throw Error(ErrorKind::Input, facet_name(f, first) + " spans no plane: its points are collinear");
+      throw Error(ErrorKind::Input,
+                  facet_name(f, first) + " spans no plane: its points are collinear");
     facet.plane = plane.plane;
     facet.drop_axis = plane.drop_axis;
 
@@ -99,11 +101,11 @@ Plc build_plc(const MeshData& in, const Options& options) {
     if (!flat.exact) {
       std::string point = std::to_string(merged.input_of_vertex[flat.worst_vertex] + first);
       if (!(flat.worst_ratio <= options.tolerance))
-        throw Error(ErrorKind::Input,
-                    facet_name(f, first) + " is not planar: point " + point +
-                        " is off the plane of points " + point_list(plane.plane, merged, first) +
-                        " (relative distance " + short_number(flat.worst_ratio) +
-                        " > tolerance " + short_number(options.tolerance) + ")");
+        throw Error(ErrorKind::Input, facet_name(f, first) + " is not planar: point " + point +
+                                          " is off the plane of points " +
+                                          point_list(plane.plane, merged, first) +
+                                          " (relative distance " + short_number(flat.worst_ratio) +
+                                          " > tolerance " + short_number(options.tolerance) + ")");
       why = "point " + point + " off by " + short_number(flat.worst_ratio) + " <= tolerance " +
             short_number(options.tolerance);
     }

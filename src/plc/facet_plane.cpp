@@ -37,8 +37,7 @@ bool find_facet_plane(const std::vector<double>& points, const std::vector<int>&
       u[k] = pb[k] - pa[k];
       w[k] = p[k] - pa[k];
     }
-    double n[3] = {u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2],
-                   u[0] * w[1] - u[1] * w[0]};
+    double n[3] = {u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2], u[0] * w[1] - u[1] * w[0]};
     double area = std::fabs(n[0]) + std::fabs(n[1]) + std::fabs(n[2]);
     if (area > best) best = area, c = v;
   }

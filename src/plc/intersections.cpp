@@ -25,8 +25,7 @@ std::vector<Intersection> find_intersections(const double* points, std::size_t n
     const FacetTriangle& a = triangles[i];
     candidates.clear();
     tree.for_each_overlap(boxes[i], [&](int j) {
-      if (static_cast<std::size_t>(j) > i && triangles[j].facet != a.facet)
-        candidates.push_back(j);
+      if (static_cast<std::size_t>(j) > i && triangles[j].facet != a.facet) candidates.push_back(j);
     });
     // Pairs in increasing order whatever the tree's layout, so max_reports cuts the same list.
     std::sort(candidates.begin(), candidates.end());

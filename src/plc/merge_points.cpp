@@ -14,8 +14,8 @@ MergedPoints merge_points(const std::vector<double>& coordinates, int first_numb
   for (std::size_t i = 0; i < 3 * n; ++i) {
     // NaN would break the sort's ordering; infinities have no place in a PLC either.
     if (!std::isfinite(coordinates[i]))
-      throw Error(ErrorKind::Input, "point " + std::to_string(i / 3 + first_number) +
-                                        " has a non-finite coordinate");
+      throw Error(ErrorKind::Input,
+                  "point " + std::to_string(i / 3 + first_number) + " has a non-finite coordinate");
   }
   auto xyz = [&](int i) { return coordinates.data() + 3 * static_cast<std::size_t>(i); };
   std::vector<int> order(n);

@@ -6,10 +6,13 @@
 //    (vertex_of_input maps every input point to its vertex);
 //  * every facet is exactly planar (orient3d of any four of its vertices is 0) and spans a
 //    plane (it has three non-collinear vertices). A polygon that is planar only within -T is
-//    replaced by its triangles, each then a facet of its own with the same marker;
+//    replaced by its triangles, each then a facet of its own with the same marker (only a
+//    facet that is one polygon without holes can be; others nearly planar are refused);
 //  * polygons have no repeated corner, no zero-length edge and no zero area (a polygon of 3 or
 //    more corners); 1-corner polygons are isolated points in their facet, 2-corner ones
 //    segments in their facet;
+//  * no vertex lies inside a polygon edge: such a vertex became a corner of every polygon
+//    using that edge (a 2-corner polygon became a chain of 2-corner polygons);
 //  * segments are the distinct polygon edges (a < b), sorted; each lists the facets it bounds
 //    or lies in.
 // Throws Error{Input} (malformed: bad index, degenerate polygon, not planar within -T), naming

@@ -63,9 +63,9 @@ std::vector<int> polygon_vertices(const std::vector<int>& corners, const MergedP
   std::sort(by_vertex.begin(), by_vertex.end());
   for (int k = 1; k < n; ++k) {
     if (by_vertex[k].first == by_vertex[k - 1].first)
-      refuse(ref, " touches itself: corners " + point_number(corners[by_vertex[k - 1].second], ref) +
-                      " and " + point_number(corners[by_vertex[k].second], ref) +
-                      " are the same point");
+      refuse(ref, " touches itself: corners " +
+                      point_number(corners[by_vertex[k - 1].second], ref) + " and " +
+                      point_number(corners[by_vertex[k].second], ref) + " are the same point");
   }
   return vertices;
 }
@@ -105,32 +105,41 @@ void check_polygon_simple(const std::vector<double>& points, const std::vector<i
     return predicates::orient2d(a.data(), b.data(), xy[c].data()) == 0 &&
            strictly_between_2d(a, b, xy[c]);
   };
-  BoxTree tree(boxes);
-  for (int i = 0; i < n; ++i) {
-    tree.for_each_overlap(boxes[i], [&](int j) {
-      if (j <= i) return;
-      int i1 = (i + 1) % n, j1 = (j + 1) % n;
-      if (i1 == j || j1 == i) {  // neighbours: they may only fold back along one line
-        int u = i1 == j ? i : i1;  // the ends they do not share
-        int w = i1 == j ? j1 : j;
-        if (inside(w, i)) on_edge(w, i);
-        if (inside(u, j)) on_edge(u, j);
-        return;
-      }
-      for (int c : {j, j1})
-        if (inside(c, i)) on_edge(c, i);
-      for (int c : {i, i1})
-        if (inside(c, j)) on_edge(c, j);
-      const Point2 &a = xy[i], &b = xy[i1], &c = xy[j], &d = xy[j1];
-      int s1 = sign(predicates::orient2d(a.data(), b.data(), c.data()));
-      int s2 = sign(predicates::orient2d(a.data(), b.data(), d.data()));
-      int s3 = sign(predicates::orient2d(c.data(), d.data(), a.data()));
-      int s4 = sign(predicates::orient2d(c.data(), d.data(), b.data()));
-      if (s1 * s2 < 0 && s3 * s4 < 0)
-        refuse(ref, " crosses itself: edges " + name(i) + "-" + name(i1) + " and " + name(j) + "-" +
-                        name(j1) + " cross");
-    });
+  auto check_pair = [&](int i, int j) {
+    int i1 = (i + 1) % n, j1 = (j + 1) % n;
+    if (i1 == j || j1 == i) {    // neighbours: they may only fold back along one line
+      int u = i1 == j ? i : i1;  // the ends they do not share
+      int w = i1 == j ? j1 : j;
+      if (inside(w, i)) on_edge(w, i);
+      if (inside(u, j)) on_edge(u, j);
+      return;
+    }
+    for (int c : {j, j1})
+      if (inside(c, i)) on_edge(c, i);
+    for (int c : {i, i1})
+      if (inside(c, j)) on_edge(c, j);
+    const Point2 &a = xy[i], &b = xy[i1], &c = xy[j], &d = xy[j1];
+    int s1 = sign(predicates::orient2d(a.data(), b.data(), c.data()));
+    int s2 = sign(predicates::orient2d(a.data(), b.data(), d.data()));
+    int s3 = sign(predicates::orient2d(c.data(), d.data(), a.data()));
+    int s4 = sign(predicates::orient2d(c.data(), d.data(), b.data()));
+    if (s1 * s2 < 0 && s3 * s4 < 0)
+      refuse(ref, " crosses itself: edges " + name(i) + "-" + name(i1) + " and " + name(j) + "-" +
+                      name(j1) + " cross");
+  };
+  // Small polygons (most facets are triangles and quads) take every pair; a tree costs more.
+  constexpr int kAllPairsUpTo = 16;
+  if (n <= kAllPairsUpTo) {
+    for (int i = 0; i < n; ++i)
+      for (int j = i + 1; j < n; ++j)
+        if (boxes[i].overlaps(boxes[j])) check_pair(i, j);
+    return;
   }
+  BoxTree tree(boxes);
+  for (int i = 0; i < n; ++i)
+    tree.for_each_overlap(boxes[i], [&](int j) {
+      if (j > i) check_pair(i, j);
+    });
 }
 
 }  // namespace tetmesh::plc

@@ -92,15 +92,14 @@ enum class EdgeHit { None, Touch, Pierce };
 
 // Edge pq (ids p_id, q_id; orientations op, oq against t's plane) against triangle t.
 EdgeHit edge_against_triangle(const double* p, int p_id, double op, const double* q, int q_id,
-                              double oq, const double* const t[3], const int t_ids[3],
-                              int t_axis) {
+                              double oq, const double* const t[3], const int t_ids[3], int t_axis) {
   int sp = sign(op), sq = sign(oq);
   if (sp * sq > 0) return EdgeHit::None;
   int p_at = position_of(p_id, t_ids), q_at = position_of(q_id, t_ids);
   Point2 t2[3] = {drop_axis(t[0], t_axis), drop_axis(t[1], t_axis), drop_axis(t[2], t_axis)};
   if (sp == 0 && sq == 0) {
-    bool hit = segment_meets_triangle_2d(drop_axis(p, t_axis), p_at, drop_axis(q, t_axis), q_at,
-                                         t2);
+    bool hit =
+        segment_meets_triangle_2d(drop_axis(p, t_axis), p_at, drop_axis(q, t_axis), q_at, t2);
     return hit ? EdgeHit::Touch : EdgeHit::None;
   }
   if (sp == 0 || sq == 0) {  // the edge meets the plane at one endpoint only
@@ -123,10 +122,14 @@ EdgeHit edge_against_triangle(const double* p, int p_id, double op, const double
 
 const char* to_string(TriangleContact contact) {
   switch (contact) {
-    case TriangleContact::None: return "none";
-    case TriangleContact::Touch: return "touch";
-    case TriangleContact::Cross: return "cross";
-    case TriangleContact::Overlap: return "overlap";
+    case TriangleContact::None:
+      return "none";
+    case TriangleContact::Touch:
+      return "touch";
+    case TriangleContact::Cross:
+      return "cross";
+    case TriangleContact::Overlap:
+      return "overlap";
   }
   return "none";
 }
@@ -161,10 +164,8 @@ TriangleContact triangle_contact(const double* const p[3], const int p_ids[3],
   };
   for (int i = 0; i < 3 && worst != EdgeHit::Pierce; ++i) {
     int j = (i + 1) % 3;
-    consider(edge_against_triangle(p[i], p_ids[i], op[i], p[j], p_ids[j], op[j], q, q_ids,
-                                   q_axis));
-    consider(edge_against_triangle(q[i], q_ids[i], oq[i], q[j], q_ids[j], oq[j], p, p_ids,
-                                   p_axis));
+    consider(edge_against_triangle(p[i], p_ids[i], op[i], p[j], p_ids[j], op[j], q, q_ids, q_axis));
+    consider(edge_against_triangle(q[i], q_ids[i], oq[i], q[j], q_ids[j], oq[j], p, p_ids, p_axis));
   }
   if (worst == EdgeHit::None) return TriangleContact::None;
   if (coplanar) {

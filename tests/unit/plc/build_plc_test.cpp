@@ -1,5 +1,3 @@
-#include "plc/plc.h"
-
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -7,6 +5,7 @@
 #include <limits>
 #include <string>
 
+#include "plc/plc.h"
 #include "tetmesh/error.h"
 
 namespace tetmesh::plc {
@@ -97,9 +96,9 @@ TEST(BuildPlc, CubeIsValidWithTwelveSegments) {
 
 TEST(BuildPlc, ExactDuplicatesAreMerged) {
   MeshData m = cube();
-  m.points.insert(m.points.end(), {0, 0, 0});   // point 9 = point 1
+  m.points.insert(m.points.end(), {0, 0, 0});     // point 9 = point 1
   m.points.insert(m.points.end(), {-0.0, 1, 1});  // point 10 = point 7 (0, 1, 1)
-  m.facets[2].polygons[0][0] = 8;               // face 3 uses the copy of point 1
+  m.facets[2].polygons[0][0] = 8;                 // face 3 uses the copy of point 1
   m.facets[3].polygons[0][1] = 9;
   Plc plc = build(m);
   EXPECT_EQ(plc.num_vertices(), 8u);
@@ -203,6 +202,24 @@ TEST(BuildPlc, SelfTouchIsSeenInAFacetOfAnotherPlane) {
   EXPECT_EQ(refusal(m), "facet 1 polygon 1 crosses itself: edges 2-4 and 3-1 cross");
 }
 
+// A 40-corner convex polygon in z = 0 (more corners than the all-pairs check takes).
+MeshData many_cornered(bool swap_two) {
+  std::vector<double> points;
+  std::vector<int> polygon;
+  for (int i = 0; i < 40; ++i) {
+    points.insert(points.end(), {std::cos(i * 0.05 * M_PI), std::sin(i * 0.05 * M_PI), 0});
+    polygon.push_back(i);
+  }
+  if (swap_two) std::swap(polygon[10], polygon[11]);
+  return one_facet(points, {polygon});
+}
+
+TEST(BuildPlc, ManyCorneredPolygonCrossingItselfIsFound) {
+  EXPECT_EQ(refusal(many_cornered(false)), "");
+  EXPECT_EQ(refusal(many_cornered(true)),
+            "facet 1 polygon 1 crosses itself: edges 10-12 and 11-13 cross");
+}
+
 TEST(BuildPlc, FacetBeyondToleranceIsNotPlanar) {
   MeshData m = one_facet({0, 0, 0, 2, 0, 0, 2, 2, 0.01, 0, 2, 0}, {{0, 1, 2, 3}});
   // The plane is of point 1, the one farthest from it (3) and the first best third (2); point
@@ -211,8 +228,9 @@ TEST(BuildPlc, FacetBeyondToleranceIsNotPlanar) {
   double ratio = 0.04 / 6 / (l * l * l);
   ASSERT_GT(ratio, 5.65e-4);
   ASSERT_LT(ratio, 5.75e-4);
-  EXPECT_EQ(refusal(m), "facet 1 is not planar: point 4 is off the plane of points 1 3 2 "
-                        "(relative distance 5.7e-4 > tolerance 1e-8)");
+  EXPECT_EQ(refusal(m),
+            "facet 1 is not planar: point 4 is off the plane of points 1 3 2 "
+            "(relative distance 5.7e-4 > tolerance 1e-8)");
   EXPECT_EQ(refusal(m, 1e-3), "");  // planar within a looser -T
 }
 
@@ -242,17 +260,36 @@ TEST(BuildPlc, NearlyPlanarFacetBecomesItsTriangles) {
   EXPECT_TRUE((diagonal->a == 0 && diagonal->b == 2) || (diagonal->a == 1 && diagonal->b == 3));
 }
 
+TEST(BuildPlc, NearlyPlanarLShapeIsCutIntoItsTriangles) {
+  // A non-convex hexagon (an L) in z = 0 with one corner raised 1e-13: ear clipping must not
+  // cut across the notch. The triangles' projected areas add up to the L's area, 3.
+  MeshData m =
+      one_facet({0, 0, 0, 2, 0, 0, 2, 1, 0, 1, 1, 1e-13, 1, 2, 0, 0, 2, 0}, {{0, 1, 2, 3, 4, 5}});
+  Plc plc = build(m);
+  ASSERT_EQ(plc.facets.size(), 4u);
+  double area = 0;
+  for (const PlcFacet& f : plc.facets) {
+    const auto& t = f.polygons[0];
+    const double *a = plc.point(t[0]), *b = plc.point(t[1]), *c = plc.point(t[2]);
+    area += std::fabs((b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0])) / 2;
+    EXPECT_EQ(f.drop_axis, 2);
+  }
+  EXPECT_DOUBLE_EQ(area, 3.0);
+  EXPECT_EQ(plc.segments.size(), 9u);  // six sides and three diagonals
+}
+
 TEST(BuildPlc, NearlyPlanarFacetWithHolesIsRefused) {
   MeshData m = one_facet({0, 0, 0, 2, 0, 0, 2, 2, 1e-12, 0, 2, 0}, {{0, 1, 2, 3}});
   m.facets[0].holes = {1, 1, 0};
-  EXPECT_EQ(refusal(m), "facet 1 is only nearly planar (point 4 off by 5.7e-14 <= tolerance "
-                        "1e-8) and is not a single polygon; make it exactly planar");
+  EXPECT_EQ(refusal(m),
+            "facet 1 is only nearly planar (point 4 off by 5.7e-14 <= tolerance "
+            "1e-8) and is not a single polygon; make it exactly planar");
 }
 
 TEST(BuildPlc, VertexInsideAnotherFacetsEdgeSplitsIt) {
   // A square facet in z = 0 and a triangle in x = 1 standing on the square's edge 1-2 at (1,0,0).
-  MeshData m = one_facet({0, 0, 0, 2, 0, 0, 2, 2, 0, 0, 2, 0, 1, 0, 0, 1, 0, 1, 1, 1, 1},
-                         {{0, 1, 2, 3}});
+  MeshData m =
+      one_facet({0, 0, 0, 2, 0, 0, 2, 2, 0, 0, 2, 0, 1, 0, 0, 1, 0, 1, 1, 1, 1}, {{0, 1, 2, 3}});
   m.facets.push_back(Facet{{{4, 5, 6}}, {}});
   Plc plc = build(m);
   ASSERT_EQ(plc.facets.size(), 2u);

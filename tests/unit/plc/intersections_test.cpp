@@ -161,6 +161,56 @@ TEST(TriangleContact, NearlyCoplanarCrossingIsExact) {
   EXPECT_EQ(contact(above), TriangleContact::None);
 }
 
+// Small integer grids make every degenerate case common: shared corners, coplanar pairs,
+// vertices on edges. The contact must not depend on the order of either triangle's corners.
+TEST(TriangleContact, GridTrianglesDoNotDependOnCornerOrder) {
+  std::vector<std::array<double, 3>> grid;
+  for (int x = 0; x < 3; ++x)
+    for (int y = 0; y < 3; ++y)
+      for (int z = 0; z < 3; ++z) grid.push_back({double(x), double(y), double(z)});
+  unsigned state = 12345;
+  auto next = [&state](int n) {
+    state = state * 1103515245u + 12345u;
+    return static_cast<int>((state >> 16) % n);
+  };
+  auto triangle = [&](std::array<int, 3>& ids) {
+    for (;;) {
+      ids = {next(27), next(27), next(27)};
+      const double* p[3] = {grid[ids[0]].data(), grid[ids[1]].data(), grid[ids[2]].data()};
+      bool flat = true;
+      for (int k = 0; k < 3 && flat; ++k) {
+        double a[2] = {p[0][(k + 1) % 3], p[0][(k + 2) % 3]};
+        double b[2] = {p[1][(k + 1) % 3], p[1][(k + 2) % 3]};
+        double c[2] = {p[2][(k + 1) % 3], p[2][(k + 2) % 3]};
+        flat = (b[0] - a[0]) * (c[1] - a[1]) == (b[1] - a[1]) * (c[0] - a[0]);
+      }
+      if (!flat) return;
+    }
+  };
+  int counts[4] = {0, 0, 0, 0};
+  for (int trial = 0; trial < 10000; ++trial) {
+    std::array<int, 3> a, b;
+    triangle(a);
+    triangle(b);
+    auto run = [&](const std::array<int, 3>& x, const std::array<int, 3>& y) {
+      const double* p[3] = {grid[x[0]].data(), grid[x[1]].data(), grid[x[2]].data()};
+      const double* q[3] = {grid[y[0]].data(), grid[y[1]].data(), grid[y[2]].data()};
+      return triangle_contact(p, x.data(), q, y.data());
+    };
+    TriangleContact expected = run(a, b);
+    ++counts[static_cast<int>(expected)];
+    for (int r = 0; r < 6; ++r) {
+      std::array<int, 3> pa = {a[r % 3], a[(r + 1 + r / 3) % 3], a[(r + 2 - r / 3) % 3]};
+      std::array<int, 3> pb = {b[(r + 1) % 3], b[r % 3], b[(r + 2) % 3]};
+      ASSERT_EQ(run(pa, pb), expected) << "trial " << trial << " order " << r;
+      ASSERT_EQ(run(pb, pa), expected) << "trial " << trial << " order " << r;
+    }
+  }
+  // The grid yields every kind many times, so the invariance above is exercised on each.
+  for (int kind = 0; kind < 4; ++kind)
+    EXPECT_GT(counts[kind], 50) << to_string(TriangleContact(kind));
+}
+
 // --- find_intersections ---------------------------------------------------------------------
 
 struct Surface {
@@ -177,8 +227,8 @@ struct Surface {
 void add_cube(Surface& s, std::array<double, 3> lo, double size, int first_facet) {
   int v[8];
   for (int i = 0; i < 8; ++i)
-    v[i] = s.add_point(lo[0] + size * (i & 1), lo[1] + size * ((i >> 1) & 1),
-                       lo[2] + size * (i >> 2));
+    v[i] =
+        s.add_point(lo[0] + size * (i & 1), lo[1] + size * ((i >> 1) & 1), lo[2] + size * (i >> 2));
   const int faces[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4},
                            {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
   for (int f = 0; f < 6; ++f) {
@@ -242,6 +292,41 @@ TEST(FindIntersections, CubeWithAFacePushedThroughTheBottom) {
   for (const Intersection& x : found)
     bottom_crossed = bottom_crossed || (s.triangles[x.triangle_a].facet == 0 && x.what == "cross");
   EXPECT_TRUE(bottom_crossed);
+}
+
+TEST(FindIntersections, AgreesWithAllPairs) {
+  // Random small triangles in a box: the tree must find exactly the pairs a full scan finds.
+  Surface s;
+  unsigned state = 777;
+  auto uniform = [&state] {
+    state = state * 1103515245u + 12345u;
+    return ((state >> 8) & 0xffff) / 65536.0;
+  };
+  for (int t = 0; t < 400; ++t) {
+    double cx = uniform() * 4, cy = uniform() * 4, cz = uniform() * 4;
+    int v[3];
+    for (int& c : v)
+      c = s.add_point(cx + uniform() * 0.6, cy + uniform() * 0.6, cz + uniform() * 0.6);
+    s.triangles.push_back({{v[0], v[1], v[2]}, t % 7});
+  }
+  std::vector<Intersection> found = intersections(s);
+  std::vector<std::pair<int, int>> expected;
+  for (std::size_t i = 0; i < s.triangles.size(); ++i) {
+    for (std::size_t j = i + 1; j < s.triangles.size(); ++j) {
+      const FacetTriangle &a = s.triangles[i], &b = s.triangles[j];
+      if (a.facet == b.facet) continue;
+      const double* p[3] = {&s.points[3 * a.v[0]], &s.points[3 * a.v[1]], &s.points[3 * a.v[2]]};
+      const double* q[3] = {&s.points[3 * b.v[0]], &s.points[3 * b.v[1]], &s.points[3 * b.v[2]]};
+      if (triangle_contact(p, a.v, q, b.v) != TriangleContact::None)
+        expected.emplace_back(int(i), int(j));
+    }
+  }
+  ASSERT_GT(expected.size(), 20u);
+  ASSERT_EQ(found.size(), expected.size());
+  for (std::size_t k = 0; k < found.size(); ++k) {
+    EXPECT_EQ(found[k].triangle_a, expected[k].first);
+    EXPECT_EQ(found[k].triangle_b, expected[k].second);
+  }
 }
 
 TEST(FindIntersections, TrianglesOfOneFacetAreNotCompared) {
