@@ -1,16 +1,23 @@
 #include "plc/intersections.h"
 
 #include <algorithm>
+#include <string>
 
 #include "plc/box_tree.h"
 #include "plc/triangle_intersection.h"
+#include "tetmesh/error.h"
 
 namespace tetmesh::plc {
 
 std::vector<Intersection> find_intersections(const double* points, std::size_t num_points,
                                              const std::vector<FacetTriangle>& triangles,
                                              std::size_t max_reports) {
-  (void)num_points;  // ids are trusted: the triangles come from a built PLC
+  for (const FacetTriangle& t : triangles)
+    for (int v : t.v)
+      if (v < 0 || static_cast<std::size_t>(v) >= num_points)
+        throw Error(ErrorKind::Internal, "find_intersections: triangle corner " +
+                                             std::to_string(v) + " is not one of " +
+                                             std::to_string(num_points) + " points");
   auto corner = [points](int v) { return points + 3 * static_cast<std::size_t>(v); };
   std::vector<Box> boxes(triangles.size());
   for (std::size_t i = 0; i < triangles.size(); ++i) {

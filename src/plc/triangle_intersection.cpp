@@ -146,10 +146,13 @@ TriangleContact triangle_contact(const double* const p[3], const int p_ids[3],
   if (shared == 3) return TriangleContact::Overlap;
 
   double oq[3], op[3];  // q's corners against p's plane, and p's against q's
-  for (int i = 0; i < 3; ++i) oq[i] = orient3d(p[0], p[1], p[2], q[i]);
+  // A shared corner is on both planes: 0 without the exact evaluation an exact zero costs.
+  for (int i = 0; i < 3; ++i)
+    oq[i] = position_of(q_ids[i], p_ids) >= 0 ? 0.0 : orient3d(p[0], p[1], p[2], q[i]);
   if ((oq[0] > 0 && oq[1] > 0 && oq[2] > 0) || (oq[0] < 0 && oq[1] < 0 && oq[2] < 0))
     return TriangleContact::None;
-  for (int i = 0; i < 3; ++i) op[i] = orient3d(q[0], q[1], q[2], p[i]);
+  for (int i = 0; i < 3; ++i)
+    op[i] = position_of(p_ids[i], q_ids) >= 0 ? 0.0 : orient3d(q[0], q[1], q[2], p[i]);
   if ((op[0] > 0 && op[1] > 0 && op[2] > 0) || (op[0] < 0 && op[1] < 0 && op[2] < 0))
     return TriangleContact::None;
 
