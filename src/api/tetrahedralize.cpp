@@ -1,6 +1,7 @@
 // tetrahedralize(): validates the request and dispatches to the algorithm the switches select.
 #include "tetmesh/tetrahedralize.h"
 
+#include "cdt/mesh_plc.h"
 #include "delaunay/mesh_point_set.h"
 #include "check/mesh_check.h"
 #include "report/quality_report.h"
@@ -15,22 +16,22 @@ namespace {
 
 // Switches that parse but whose features have not landed: refuse rather than ignore them.
 void refuse_unimplemented(const Options& o) {
-  if (o.plc) not_implemented("-p (constrained Delaunay tetrahedralization of a PLC)");
   if (o.refine) not_implemented("-r (reconstructing / refining a mesh)");
   if (o.quality) not_implemented("-q (quality mesh generation)");
   if (o.fixed_volume || o.varying_volume) not_implemented("-a (volume constraints)");
-  if (o.region_attributes > 0) not_implemented("-A (region attributes)");
+  if (o.region_attributes > 0 && !o.plc) not_implemented("-A without -p (region attributes)");
   if (o.insert_points) not_implemented("-i (inserting additional points)");
   if (o.no_boundary_split > 0) not_implemented("-Y (no boundary Steiner points)");
   if (o.detect_intersections) not_implemented("-d (facet intersection detection)");
-  if (o.no_merge) not_implemented("-M (no coplanar facet merging)");
-  if (o.max_steiner >= 0) not_implemented("-S (Steiner point budget)");
+  // -M is what -p does today: no facets are merged. -S caps boundary recovery's Steiner points.
 }
 
 // -C: the core's own exact consistency check (-CC adds local Delaunay; point sets only so far).
 // A failure is a bug in tetmesh, reported as an internal error naming what broke.
 void run_self_check(const Options& options, const MeshData& out, const LogSink& log) {
-  const check::MeshCheckReport r = check::check_mesh(out, options.check);
+  // A PLC mesh is not Delaunay: its -CC check (constrained Delaunay) ran inside mesh_plc.
+  const int level = options.plc ? 1 : options.check;
+  const check::MeshCheckReport r = check::check_mesh(out, level);
   if (!r.passed()) {
     std::string message = "the mesh failed its consistency check:";
     for (const auto& p : r.problems) message += "\n  " + p;
@@ -40,7 +41,7 @@ void run_self_check(const Options& options, const MeshData& out, const LogSink& 
     log("Checking consistency of the mesh: " + std::to_string(r.tets) + " tets, " +
         std::to_string(r.faces) + " faces, " + std::to_string(r.boundary_faces) +
         " boundary faces: ok.");
-    if (options.check >= 2)
+    if (level >= 2)
       log("Checking Delaunay property: " + std::to_string(r.checked_delaunay_faces) +
           " interior faces locally Delaunay: ok.");
   }
@@ -55,7 +56,8 @@ MeshData tetrahedralize(std::string_view switches, const MeshData& in, const Log
 MeshData tetrahedralize(const Options& options, const MeshData& in, const LogSink& log) {
   refuse_unimplemented(options);
   const LogSink sink = options.quiet ? LogSink{} : log;
-  MeshData out = delaunay::mesh_point_set(options, in, sink);
+  MeshData out = options.plc ? cdt::mesh_plc(options, in, sink)
+                             : delaunay::mesh_point_set(options, in, sink);
   if (options.check > 0) run_self_check(options, out, sink);
   if (options.verbose > 0 && sink) {
     sink("");

@@ -129,6 +129,13 @@ class TetMesh {
   void relabel_vertices(const double* points, std::size_t num_points,
                         const std::vector<std::uint32_t>& original, unsigned threads = 1);
 
+  // Points the mesh to a grown copy of its point array (the same points first, new ones after):
+  // the CDT appends Steiner points to a vector that may move when it grows.
+  void rebind_points(const double* points, std::size_t num_points) {
+    points_ = points;
+    num_points_ = num_points;
+  }
+
   // A slot for a new tet (reused from the free list when possible); its contents are stale.
   // Throws Error{Infeasible} when tet handles would overflow 32 bits.
   TetId new_tet();

@@ -1,0 +1,129 @@
+#include "cdt/carve_domain.h"
+
+#include <algorithm>
+#include <map>
+#include <string>
+#include <utility>
+
+#include "delaunay/locate.h"
+#include "tetmesh/error.h"
+
+namespace tetmesh::cdt {
+namespace {
+
+using delaunay::face_handle;
+using delaunay::tet_of;
+
+constexpr int kUnset = -2;
+constexpr int kRemoved = -1;
+
+// Gives `value` to every tet reachable from `seed` across unmarked faces whose region is still
+// kUnset.
+void flood(const CdtMesh& mesh, TetId seed, int value, std::vector<int>& region) {
+  if (region[static_cast<std::size_t>(seed)] != kUnset) return;
+  std::vector<TetId> stack{seed};
+  region[static_cast<std::size_t>(seed)] = value;
+  while (!stack.empty()) {
+    const TetId t = stack.back();
+    stack.pop_back();
+    for (int f = 0; f < 4; ++f) {
+      const FaceHandle h = face_handle(t, f);
+      if (mesh.face_mark(h) != kNoSubface) continue;
+      const TetId n = tet_of(mesh.tets().neighbor(h));
+      if (region[static_cast<std::size_t>(n)] != kUnset) continue;
+      region[static_cast<std::size_t>(n)] = value;
+      stack.push_back(n);
+    }
+  }
+}
+
+TetId locate_point(const CdtMesh& mesh, const double* p) {
+  std::uint32_t rng = 12345u;
+  return delaunay::locate(mesh.tets(), p, mesh.some_real_tet(), rng);
+}
+
+// "the PLC encloses no volume": name an edge used by one subface only (an open surface).
+[[noreturn]] void throw_no_volume(const CdtMesh& mesh, const plc::Plc& plc,
+                                  const std::vector<Subface>& subfaces) {
+  std::map<std::pair<VertexId, VertexId>, int> uses;
+  for (const Subface& sf : subfaces) {
+    if (sf.facet < 0) continue;
+    for (int k = 0; k < 3; ++k) {
+      VertexId a = sf.v[k], b = sf.v[(k + 1) % 3];
+      if (a > b) std::swap(a, b);
+      ++uses[{a, b}];
+    }
+  }
+  auto name = [&](VertexId v) {
+    if (mesh.kind(v) == PointKind::Input)
+      return "point " + std::to_string(plc.input_of_vertex[static_cast<std::size_t>(v)] +
+                                       plc.first_number);
+    const double* p = mesh.point(v);
+    return "Steiner point (" + std::to_string(p[0]) + ", " + std::to_string(p[1]) + ", " +
+           std::to_string(p[2]) + ")";
+  };
+  for (const auto& e : uses) {
+    if (e.second != 1) continue;
+    throw Error(ErrorKind::Infeasible,
+                "the PLC encloses no volume: its surface is open at the edge " +
+                    name(e.first.first) + " - " + name(e.first.second) +
+                    ", which only one facet uses");
+  }
+  throw Error(ErrorKind::Infeasible,
+              "the PLC encloses no volume: every tetrahedron is outside it or in a hole");
+}
+
+}  // namespace
+
+Domain carve_domain(const CdtMesh& mesh, const plc::Plc& plc,
+                    const std::vector<Subface>& subfaces, int region_mode) {
+  const delaunay::TetMesh& tm = mesh.tets();
+  const std::size_t slots = tm.num_slots();
+  std::vector<int> region(slots, kUnset);
+  for (std::size_t t = 0; t < slots; ++t)
+    if (tm.is_dead(static_cast<TetId>(t))) region[t] = kRemoved;
+  for (std::size_t t = 0; t < slots; ++t)
+    if (region[t] == kUnset && tm.is_ghost(static_cast<TetId>(t)))
+      flood(mesh, static_cast<TetId>(t), kRemoved, region);
+
+  Domain d;
+  for (std::size_t h = 0; h + 2 < plc.holes.size(); h += 3) {
+    const TetId t = locate_point(mesh, &plc.holes[h]);
+    if (region[static_cast<std::size_t>(t)] == kUnset) {
+      flood(mesh, t, kRemoved, region);
+      ++d.holes_used;
+    }
+  }
+  int regions = 0;
+  for (std::size_t t = 0; t < slots; ++t)
+    if (region[t] == kUnset) flood(mesh, static_cast<TetId>(t), regions++, region);
+  for (std::size_t t = 0; t < slots; ++t)
+    if (region[t] >= 0) ++d.num_tets;
+  if (d.num_tets == 0) throw_no_volume(mesh, plc, subfaces);
+
+  d.attribute.assign(static_cast<std::size_t>(regions), 0.0);
+  d.has_attribute.assign(static_cast<std::size_t>(regions), 0);
+  for (std::size_t r = 0; r + 4 < plc.regions.size(); r += 5) {
+    const TetId t = locate_point(mesh, &plc.regions[r]);
+    const int id = region[static_cast<std::size_t>(t)];
+    if (id < 0) continue;  // a region point outside the domain marks nothing
+    d.attribute[static_cast<std::size_t>(id)] = plc.regions[r + 3];
+    d.has_attribute[static_cast<std::size_t>(id)] = 1;
+  }
+  if (region_mode >= 2) {
+    // -AA: regions without a listed attribute get 1, 2, 3, ... skipping listed values.
+    std::vector<double> used;
+    for (int r = 0; r < regions; ++r)
+      if (d.has_attribute[static_cast<std::size_t>(r)]) used.push_back(d.attribute[static_cast<std::size_t>(r)]);
+    double next = 1;
+    for (int r = 0; r < regions; ++r) {
+      if (d.has_attribute[static_cast<std::size_t>(r)]) continue;
+      while (std::find(used.begin(), used.end(), next) != used.end()) ++next;
+      d.attribute[static_cast<std::size_t>(r)] = next++;
+    }
+  }
+  d.region = std::move(region);
+  return d;
+}
+
+}  // namespace tetmesh::cdt

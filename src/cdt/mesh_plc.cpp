@@ -1,0 +1,159 @@
+#include "cdt/mesh_plc.h"
+
+#include <chrono>
+#include <cmath>
+#include <string>
+
+#include "cdt/carve_domain.h"
+#include "cdt/cdt_check.h"
+#include "cdt/cdt_mesh.h"
+#include "cdt/recovery.h"
+#include "output/plc_output.h"
+#include "plc/facet_triangles.h"
+#include "plc/intersections.h"
+#include "plc/plc.h"
+#include "tetmesh/error.h"
+
+namespace tetmesh::cdt {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point t) {
+  return std::chrono::duration<double>(Clock::now() - t).count();
+}
+
+std::string facet_name(const plc::Plc& plc, int facet) {
+  return std::to_string(plc.facets[static_cast<std::size_t>(facet)].input_facet + plc.first_number);
+}
+
+// Refuses a self-intersecting PLC up front, naming the first pairs of facets.
+void refuse_intersections(const plc::Plc& plc) {
+  const std::vector<plc::FacetTriangle> tris = plc::facet_triangles(plc);
+  constexpr std::size_t kShown = 5;
+  const std::vector<plc::Intersection> found =
+      plc::find_intersections(plc.points.data(), plc.num_vertices(), tris, kShown);
+  if (found.empty()) return;
+  std::string message = "the PLC intersects itself:";
+  for (std::size_t i = 0; i < found.size(); ++i) {
+    const int fa = tris[static_cast<std::size_t>(found[i].triangle_a)].facet;
+    const int fb = tris[static_cast<std::size_t>(found[i].triangle_b)].facet;
+    message += (i ? "; " : " ") + std::string("facets ") + facet_name(plc, fa) + " and " +
+               facet_name(plc, fb) + " " + found[i].what;
+  }
+  if (found.size() == kShown) message += "; ...";
+  throw Error(ErrorKind::Infeasible, message + " (-d lists every pair)");
+}
+
+// Largest distance of a Steiner point from its segment's line or facet's plane, in doubles
+// (a report, not a decision).
+double largest_steiner_offset(const CdtMesh& mesh, const plc::Plc& plc) {
+  double worst = 0;
+  for (std::size_t v = mesh.num_input_points(); v < mesh.num_points(); ++v) {
+    const VertexId id = static_cast<VertexId>(v);
+    const double* p = mesh.point(id);
+    double d = 0;
+    if (mesh.kind(id) == PointKind::OnSegment) {
+      const plc::Segment& s = plc.segments[static_cast<std::size_t>(mesh.owner(id))];
+      const double* a = plc.point(s.a);
+      const double* b = plc.point(s.b);
+      double u[3], w[3], c[3];
+      for (int k = 0; k < 3; ++k) {
+        u[k] = b[k] - a[k];
+        w[k] = p[k] - a[k];
+      }
+      c[0] = u[1] * w[2] - u[2] * w[1];
+      c[1] = u[2] * w[0] - u[0] * w[2];
+      c[2] = u[0] * w[1] - u[1] * w[0];
+      d = std::sqrt((c[0] * c[0] + c[1] * c[1] + c[2] * c[2]) / (u[0] * u[0] + u[1] * u[1] + u[2] * u[2]));
+    } else if (mesh.kind(id) == PointKind::OnFacet) {
+      const auto& tri = plc.facets[static_cast<std::size_t>(mesh.owner(id))].plane;
+      const double* a = plc.point(tri[0]);
+      const double* b = plc.point(tri[1]);
+      const double* c = plc.point(tri[2]);
+      double u[3], w[3], n[3];
+      for (int k = 0; k < 3; ++k) {
+        u[k] = b[k] - a[k];
+        w[k] = c[k] - a[k];
+      }
+      n[0] = u[1] * w[2] - u[2] * w[1];
+      n[1] = u[2] * w[0] - u[0] * w[2];
+      n[2] = u[0] * w[1] - u[1] * w[0];
+      const double len = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+      d = std::fabs(n[0] * (p[0] - a[0]) + n[1] * (p[1] - a[1]) + n[2] * (p[2] - a[2])) / len;
+    }
+    if (d > worst) worst = d;
+  }
+  return worst;
+}
+
+}  // namespace
+
+MeshData mesh_plc(const Options& options, const MeshData& in, const LogSink& log) {
+  const bool talk = !options.quiet && static_cast<bool>(log);
+  const Clock::time_point start = Clock::now();
+  if (talk) log("Opening the PLC: checking facets and segments...");
+  const plc::Plc plc = plc::build_plc(in, options);
+  refuse_intersections(plc);
+  const double t_plc = seconds_since(start);
+
+  if (talk) log("Delaunizing vertices...");
+  Clock::time_point phase = Clock::now();
+  CdtMesh mesh(plc.points);
+  const double t_delaunay = seconds_since(phase);
+
+  if (talk) log("Recovering segments and facets...");
+  phase = Clock::now();
+  Recovery recovery(plc, mesh, options.max_steiner);
+  recovery.run();
+  const double t_recovery = seconds_since(phase);
+
+  if (talk) log("Removing exterior tetrahedra and holes, assigning regions...");
+  phase = Clock::now();
+  const Domain domain = carve_domain(mesh, plc, recovery.subfaces(), options.region_attributes);
+  const double t_carve = seconds_since(phase);
+
+  if (options.check >= 2) {
+    const CdtCheck c = check_constrained_delaunay(mesh, domain);
+    if (c.violations > 0)
+      throw Error(ErrorKind::Internal, "the mesh is not constrained Delaunay: " +
+                                           std::to_string(c.violations) + " faces fail; " + c.first);
+    if (talk)
+      log("Checking constrained Delaunay property: " + std::to_string(c.checked_faces) +
+          " faces off the facets locally Delaunay: ok.");
+  }
+  MeshData out = output::build_plc_output(options, in, plc, mesh, recovery, domain);
+  if (talk) {
+    const RecoveryStats& s = recovery.stats();
+    std::size_t facets_in = in.facets.size();
+    log("");
+    log("Statistics:");
+    log("");
+    log("  Input points: " + std::to_string(in.num_points()));
+    if (plc.duplicate_points > 0)
+      log("  Duplicate points merged: " + std::to_string(plc.duplicate_points));
+    log("  Input facets: " + std::to_string(facets_in));
+    log("  Input segments: " + std::to_string(plc.segments.size()));
+    log("  Input holes: " + std::to_string(plc.holes.size() / 3));
+    log("  Input regions: " + std::to_string(plc.regions.size() / 5));
+    log("");
+    log("  Mesh points: " + std::to_string(out.num_points()));
+    log("  Mesh tetrahedra: " + std::to_string(out.num_tets()));
+    log("  Mesh faces on facets: " + std::to_string(out.num_trifaces()));
+    log("  Steiner points on segments: " + std::to_string(s.steiner_on_segments));
+    log("  Steiner points on facets: " + std::to_string(s.steiner_on_facets));
+    log("  Steiner points in the volume: " + std::to_string(s.steiner_in_volume));
+    if (options.verbose > 0) {
+      log("  Largest Steiner point offset from its segment or facet: " +
+          std::to_string(largest_steiner_offset(mesh, plc)));
+      log("  Regions: " + std::to_string(domain.attribute.size()) +
+          ", hole points used: " + std::to_string(domain.holes_used));
+      log("  Time: PLC checks " + std::to_string(t_plc) + " s, Delaunay " +
+          std::to_string(t_delaunay) + " s, recovery " + std::to_string(t_recovery) +
+          " s, carving " + std::to_string(t_carve) + " s");
+    }
+  }
+  return out;
+}
+
+}  // namespace tetmesh::cdt

@@ -1,0 +1,91 @@
+// Boundary recovery: makes every PLC segment a chain of mesh edges and every facet a union of
+// marked mesh faces, adding Steiner points only where the mesh lacks them.
+//
+// Method. The mesh starts as the Delaunay tetrahedralization of the PLC's vertices.
+//  1. Segments (segment_recovery.cpp). A subsegment that is not an edge is split, and the split
+//     point inserted (constrained Bowyer-Watson, cdt_mesh.h). Splits follow Shewchuk's
+//     concentric shells (a subsegment with one input endpoint is split at a power-of-two
+//     distance from it), so subsegments meeting at a small angle stop encroaching each other
+//     and the splitting ends ("Constrained Delaunay tetrahedralizations and provably good
+//     boundary recovery", 2002, sec. 5). With every segment a chain of Delaunay edges of the
+//     (perturbed) vertices, the PLC has a CDT (ibid., CDT theorem).
+//  2. Facets (facet_recovery.cpp). Each facet is triangulated in 2D (plc/triangulate_2d.h) with
+//     the Steiner points of its segments; a subface found as a mesh face is marked, which
+//     protects it from every later cavity. A subface still missing gets a Steiner point at its
+//     circumcentre, in the facet (Delaunay refinement of the facet, Shewchuk 2002 sec. 6 /
+//     Si's TetGen), unless that point encroaches a subsegment of the facet, which is then split
+//     instead; the facet is re-triangulated with the new point and its new subfaces checked.
+//  Both steps repeat until nothing is missing, within a budget of Steiner points (-S, or a
+//  default proportional to the input), so every input ends: meshed or a clear error.
+#pragma once
+
+#include <cstddef>
+#include <vector>
+
+#include "cdt/cdt_mesh.h"
+#include "plc/plc.h"
+
+namespace tetmesh::cdt {
+
+struct Subface {
+  VertexId v[3];
+  int facet;  // PLC facet, or -1 when the subface was replaced
+};
+
+struct RecoveryStats {
+  std::size_t steiner_on_segments = 0;
+  std::size_t steiner_on_facets = 0;
+  std::size_t steiner_in_volume = 0;
+  std::size_t shrunk_cavities = 0;
+  std::size_t flips23 = 0, flips32 = 0, unflippable = 0;  // restore_delaunay.h
+};
+
+class Recovery {
+ public:
+  // max_steiner < 0: the default budget.
+  Recovery(const plc::Plc& plc, CdtMesh& mesh, long max_steiner);
+
+  void run();
+
+  const std::vector<Subface>& subfaces() const { return subfaces_; }
+  // The current subfaces of each facet (ids into subfaces()).
+  const std::vector<std::vector<int>>& facet_subfaces() const { return facet_subfaces_; }
+  // The vertex chain of each PLC segment, from its a to its b.
+  const std::vector<std::vector<VertexId>>& segment_chains() const { return chains_; }
+  const RecoveryStats& stats() const { return stats_; }
+
+ private:
+  // segment_recovery.cpp
+  bool recover_segments();  // true when it split anything
+  void split_subsegment(int segment, std::size_t index);
+  // facet_recovery.cpp
+  void triangulate_facet(int facet);
+  bool recover_facets();  // true when it inserted anything
+  bool refine_missing_subface(int facet, int subface);
+  // facet_flips.cpp: a 2D flip of the missing subface with a neighbour that the mesh has.
+  bool flip_to_mesh(int facet, int subface);
+  bool mark_present_subfaces(int facet, int& missing);
+  void unmark_subface(int id);
+  // Unmarks the facet's subfaces that p's insertion will replace: those whose circumcircle
+  // holds p (in the facet's projection) and, for a split of subsegment a-b, those on a-b.
+  void unmark_facet_subfaces_near(int facet, const double* p, VertexId a, VertexId b);
+  void charge_steiner_point();
+
+  const plc::Plc& plc_;
+  CdtMesh& mesh_;
+  std::size_t budget_;
+  std::size_t steiner_ = 0;
+  std::vector<std::vector<VertexId>> chains_;
+  std::vector<std::vector<int>> facet_segments_;     // segments of each facet
+  std::vector<std::vector<VertexId>> facet_points_;  // isolated and Steiner points inside
+  std::vector<Subface> subfaces_;
+  std::vector<char> subface_marked_;
+  std::vector<std::vector<int>> facet_subfaces_;
+  std::vector<char> facet_dirty_;  // needs re-triangulation
+  // Marks recovered subfaces at once (constrained insertion) rather than at the end (plain
+  // Delaunay insertion, so the result is a conforming Delaunay tetrahedralization).
+  bool protect_ = false;
+  RecoveryStats stats_;
+};
+
+}  // namespace tetmesh::cdt

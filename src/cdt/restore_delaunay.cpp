@@ -1,0 +1,147 @@
+#include "cdt/restore_delaunay.h"
+
+#include <unordered_set>
+
+#include "predicates/predicates.h"
+
+namespace tetmesh::cdt {
+namespace {
+
+using delaunay::face_handle;
+using delaunay::face_of;
+using delaunay::kFaceCorners;
+using delaunay::tet_of;
+
+std::uint64_t edge_key(VertexId a, VertexId b) {
+  if (a > b) std::swap(a, b);
+  return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(a)) << 32) |
+         static_cast<std::uint32_t>(b);
+}
+
+bool has(const VertexId* c, VertexId v) { return c[0] == v || c[1] == v || c[2] == v || c[3] == v; }
+
+class Flipper {
+ public:
+  Flipper(CdtMesh& mesh, const std::vector<std::vector<VertexId>>& chains) : mesh_(mesh) {
+    for (const auto& chain : chains)
+      for (std::size_t i = 0; i + 1 < chain.size(); ++i)
+        subsegments_.insert(edge_key(chain[i], chain[i + 1]));
+  }
+
+  FlipStats run() {
+    const delaunay::TetMesh& m = mesh_.tets();
+    for (std::size_t t = 0; t < m.num_slots(); ++t)
+      if (!m.is_dead(static_cast<TetId>(t))) push_faces(static_cast<TetId>(t));
+    const std::size_t budget = 100 * m.num_slots() + 1000;
+    std::size_t flips = 0;
+    while (!stack_.empty() && flips < budget) {
+      const FaceHandle h = stack_.back();
+      stack_.pop_back();
+      if (try_flip(h)) ++flips;
+    }
+    return stats_;
+  }
+
+ private:
+  void push_faces(TetId t) {
+    for (int f = 0; f < 4; ++f) stack_.push_back(face_handle(t, f));
+  }
+  double orient(const std::array<VertexId, 4>& c) const {
+    return delaunay::positive_orient(mesh_.point(c[0]), mesh_.point(c[1]), mesh_.point(c[2]),
+                                     mesh_.point(c[3]));
+  }
+
+  bool try_flip(FaceHandle h) {
+    const delaunay::TetMesh& m = mesh_.tets();
+    const TetId t = tet_of(h);
+    const int f = face_of(h);
+    if (m.is_dead(t) || m.is_ghost(t) || mesh_.face_mark(h) != kNoSubface) return false;
+    const FaceHandle across = m.neighbor(h);
+    const TetId u = tet_of(across);
+    if (m.is_ghost(u)) return false;
+    const VertexId* c = m.vertices(t);
+    const VertexId d = c[f];
+    const VertexId e = m.vertices(u)[face_of(across)];
+    // Our positive tets have orient3d < 0 (tet_mesh.h): swap two corners for insphere.
+    if (predicates::insphere(mesh_.point(c[1]), mesh_.point(c[0]), mesh_.point(c[2]),
+                             mesh_.point(c[3]), mesh_.point(e)) <= 0)
+      return false;
+    // 2-3: t with one face corner replaced by e, for each of the three.
+    std::array<VertexId, 4> base{c[0], c[1], c[2], c[3]};
+    std::vector<std::array<VertexId, 4>> three;
+    int reflex = -1;
+    for (int k = 0; k < 3; ++k) {
+      std::array<VertexId, 4> n = base;
+      n[static_cast<std::size_t>(kFaceCorners[f][k])] = e;
+      const double o = orient(n);
+      if (o <= 0 && reflex < 0) reflex = o < 0 ? k : 3;  // 3: flat, no simple flip
+      three.push_back(n);
+    }
+    if (reflex < 0) {
+      for (TetId n : mesh_.replace_tets({t, u}, three)) push_faces(n);
+      ++stats_.flips23;
+      return true;
+    }
+    if (reflex == 3) {
+      ++stats_.stuck;
+      return false;
+    }
+    // 3-2 around the reflex edge a-b (the face edge opposite corner x of the face).
+    const VertexId x = c[kFaceCorners[f][reflex]];
+    const VertexId a = c[kFaceCorners[f][(reflex + 1) % 3]];
+    const VertexId b = c[kFaceCorners[f][(reflex + 2) % 3]];
+    if (subsegments_.count(edge_key(a, b))) {
+      ++stats_.stuck;
+      return false;
+    }
+    std::vector<TetId> ring;
+    for (TetId w : mesh_.star_of_edge(a, b)) ring.push_back(w);
+    if (ring.size() != 3) {
+      ++stats_.stuck;
+      return false;
+    }
+    TetId w = -1;
+    for (TetId r : ring)
+      if (r != t && r != u) w = r;
+    if (w < 0 || m.is_ghost(w) || !has(m.vertices(w), d) || !has(m.vertices(w), e)) {
+      ++stats_.stuck;
+      return false;
+    }
+    // The faces around a-b inside the ring must be unmarked: (a, b, d) and (a, b, e).
+    for (TetId r : {t, u, w}) {
+      const VertexId* rc = m.vertices(r);
+      for (int k = 0; k < 4; ++k) {
+        if (rc[k] == a || rc[k] == b) continue;
+        // Face k of r contains a and b, so it is one of the ring's inner faces.
+        if (mesh_.face_mark(face_handle(r, k)) != kNoSubface) {
+          ++stats_.stuck;
+          return false;
+        }
+      }
+    }
+    std::array<VertexId, 4> ta{x, d, e, a}, tb{x, d, e, b};
+    const double oa = orient(ta), ob = orient(tb);
+    if (oa == 0 || ob == 0) {
+      ++stats_.stuck;
+      return false;
+    }
+    if (oa < 0) std::swap(ta[0], ta[1]);
+    if (ob < 0) std::swap(tb[0], tb[1]);
+    for (TetId n : mesh_.replace_tets({t, u, w}, {ta, tb})) push_faces(n);
+    ++stats_.flips32;
+    return true;
+  }
+
+  CdtMesh& mesh_;
+  std::unordered_set<std::uint64_t> subsegments_;
+  std::vector<FaceHandle> stack_;
+  FlipStats stats_;
+};
+
+}  // namespace
+
+FlipStats restore_delaunay(CdtMesh& mesh, const std::vector<std::vector<VertexId>>& chains) {
+  return Flipper(mesh, chains).run();
+}
+
+}  // namespace tetmesh::cdt

@@ -1,0 +1,27 @@
+// After recovery: constrained Lawson flips that restore the constrained Delaunay property where
+// insertions had to leave an invisible tet out of their cavity (insert_vertex.cpp).
+//
+// A face that is not on a facet and whose opposite apex lies strictly inside the circumsphere
+// is flipped: 2-3 when the two tets form a convex union, else 3-2 around the reflex edge when
+// exactly three tets surround it. Marked faces and subsegments are never removed. Each flip
+// strictly lowers the lifted triangulation (Joe 1989, Edelsbrunner & Shah 1996), so the loop
+// ends; a budget bounds it anyway. Faces that no flip can fix are counted, not hidden: the -CC
+// check then reports them.
+#pragma once
+
+#include <cstddef>
+#include <vector>
+
+#include "cdt/cdt_mesh.h"
+
+namespace tetmesh::cdt {
+
+struct FlipStats {
+  std::size_t flips23 = 0, flips32 = 0;
+  std::size_t stuck = 0;  // non-Delaunay faces seen that no flip could remove at the time
+};
+
+// segment_chains: the vertex chain of every segment (their consecutive pairs are subsegments).
+FlipStats restore_delaunay(CdtMesh& mesh, const std::vector<std::vector<VertexId>>& segment_chains);
+
+}  // namespace tetmesh::cdt

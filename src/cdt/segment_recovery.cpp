@@ -1,0 +1,121 @@
+// Step 1 of recovery.h: every subsegment an edge of the mesh, by splitting.
+#include <cmath>
+#include <string>
+
+#include "cdt/recovery.h"
+#include "tetmesh/error.h"
+
+namespace tetmesh::cdt {
+namespace {
+
+double distance(const double* a, const double* b) {
+  const double dx = b[0] - a[0], dy = b[1] - a[1], dz = b[2] - a[2];
+  return std::sqrt(dx * dx + dy * dy + dz * dz);
+}
+
+// Where to split a-b, as a fraction of the way from a. With exactly one input endpoint the
+// split lies on a sphere of power-of-two radius around it (concentric shells), between a
+// quarter and three quarters of the length; otherwise at the middle.
+double split_fraction(const CdtMesh& mesh, VertexId a, VertexId b) {
+  const bool a_input = mesh.kind(a) == PointKind::Input;
+  const bool b_input = mesh.kind(b) == PointKind::Input;
+  if (a_input == b_input) return 0.5;
+  const double length = distance(mesh.point(a), mesh.point(b));
+  if (!(length > 0)) return 0.5;
+  const double shell = std::exp2(std::round(std::log2(length / 2)));
+  double t = shell / length;
+  if (t < 0.25 || t > 0.75) t = 0.5;
+  return a_input ? t : 1 - t;
+}
+
+}  // namespace
+
+Recovery::Recovery(const plc::Plc& plc, CdtMesh& mesh, long max_steiner)
+    : plc_(plc), mesh_(mesh) {
+  const std::size_t n = plc.num_vertices() + plc.segments.size();
+  budget_ = max_steiner >= 0 ? static_cast<std::size_t>(max_steiner) : 50 * n + 100000;
+  chains_.resize(plc.segments.size());
+  for (std::size_t s = 0; s < plc.segments.size(); ++s)
+    chains_[s] = {plc.segments[s].a, plc.segments[s].b};
+  facet_segments_.resize(plc.facets.size());
+  for (std::size_t s = 0; s < plc.segments.size(); ++s)
+    for (int f : plc.segments[s].facets)
+      facet_segments_[static_cast<std::size_t>(f)].push_back(static_cast<int>(s));
+  facet_points_.resize(plc.facets.size());
+  for (std::size_t f = 0; f < plc.facets.size(); ++f)
+    for (const auto& polygon : plc.facets[f].polygons)
+      if (polygon.size() == 1) facet_points_[f].push_back(polygon[0]);
+  facet_subfaces_.resize(plc.facets.size());
+  facet_dirty_.assign(plc.facets.size(), 1);
+}
+
+void Recovery::charge_steiner_point() {
+  if (steiner_ >= budget_) {
+    throw Error(ErrorKind::Infeasible,
+                "boundary recovery needs more than " + std::to_string(budget_) +
+                    " Steiner points (the -S budget); the PLC may have features far smaller "
+                    "than its size, or raise -S");
+  }
+  ++steiner_;
+}
+
+void Recovery::split_subsegment(int segment, std::size_t index) {
+  std::vector<VertexId>& chain = chains_[static_cast<std::size_t>(segment)];
+  const VertexId a = chain[index], b = chain[index + 1];
+  const double* pa = mesh_.point(a);
+  const double* pb = mesh_.point(b);
+  // A few fallback fractions for the rare split point that rounds onto a vertex or that no
+  // valid cavity accepts.
+  const double fractions[] = {split_fraction(mesh_, a, b), 0.5, 0.375, 0.625, 0.3, 0.7};
+  for (double t : fractions) {
+    double x[3];
+    for (int k = 0; k < 3; ++k) x[k] = pa[k] + t * (pb[k] - pa[k]);
+    if ((x[0] == pa[0] && x[1] == pa[1] && x[2] == pa[2]) ||
+        (x[0] == pb[0] && x[1] == pb[1] && x[2] == pb[2]))
+      continue;
+    for (int f : plc_.segments[static_cast<std::size_t>(segment)].facets) {
+      unmark_facet_subfaces_near(f, x, a, b);
+    }
+    const VertexId s = mesh_.add_point(x, PointKind::OnSegment, segment);
+    const InsertStatus status = mesh_.insert_vertex(s, mesh_.tet_of_vertex(a));
+    if (status != InsertStatus::Inserted) {
+      mesh_.drop_last_point();
+      continue;
+    }
+    charge_steiner_point();
+    ++stats_.steiner_on_segments;
+    chain.insert(chain.begin() + static_cast<std::ptrdiff_t>(index) + 1, s);
+    for (int f : plc_.segments[static_cast<std::size_t>(segment)].facets)
+      facet_dirty_[static_cast<std::size_t>(f)] = 1;
+    return;
+  }
+  const int first = plc_.first_number;
+  throw Error(ErrorKind::Infeasible,
+              "cannot split segment " +
+                  std::to_string(plc_.input_of_vertex[static_cast<std::size_t>(
+                                     plc_.segments[static_cast<std::size_t>(segment)].a)] +
+                                 first) +
+                  "-" +
+                  std::to_string(plc_.input_of_vertex[static_cast<std::size_t>(
+                                     plc_.segments[static_cast<std::size_t>(segment)].b)] +
+                                 first) +
+                  ": no split point near its middle can be inserted");
+}
+
+bool Recovery::recover_segments() {
+  bool changed = false;
+  for (std::size_t s = 0; s < chains_.size(); ++s) {
+    // A split adds one subsegment and moves on to re-check both halves.
+    for (std::size_t i = 0; i + 1 < chains_[s].size();) {
+      if (mesh_.find_edge(chains_[s][i], chains_[s][i + 1])) {
+        ++i;
+        continue;
+      }
+      split_subsegment(static_cast<int>(s), i);
+      changed = true;
+    }
+  }
+  return changed;
+}
+
+}  // namespace tetmesh::cdt
