@@ -18,9 +18,7 @@
 namespace tetmesh::plc {
 namespace {
 
-[[noreturn]] void throw_input(const std::string& what) {
-  throw Error(ErrorKind::Input, what);
-}
+[[noreturn]] void throw_input(const std::string& what) { throw Error(ErrorKind::Input, what); }
 
 void check_graph(const Graph2d& graph) {
   if (graph.xy.size() % 2 != 0)

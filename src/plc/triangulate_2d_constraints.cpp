@@ -77,9 +77,11 @@ int ConstraintInserter::walk(int a, int b, int edge, Handle crossed) {
   const double* pa = mesh_.point(a);
   const double* pb = mesh_.point(b);
   crossed_.assign(1, triangle_of(crossed));
-  int x = mesh_.origin(crossed), y = mesh_.destination(crossed);  // right and left of a-b
+  // The crossed edge h always runs from its end right of a-b to its end left of it, and n, the
+  // triangle across, holds it as left -> right; x is the right end.
+  int x = mesh_.origin(crossed);
   right_.assign(1, x);
-  left_.assign(1, y);
+  left_.assign(1, mesh_.destination(crossed));
   Handle h = crossed;
   for (;;) {
     if (mesh_.constraint(h) != kNoConstraint) throw_crossing(edge, h);
@@ -94,10 +96,9 @@ int ConstraintInserter::walk(int a, int b, int edge, Handle crossed) {
     if (side > 0) {
       left_.push_back(w);
       h = mesh_.edge_from(n, x);  // x -> w
-      y = w;
     } else {
       right_.push_back(w);
-      h = mesh_.edge_from(n, w);  // w -> y
+      h = mesh_.edge_from(n, w);  // w -> the left end
       x = w;
     }
   }
@@ -120,7 +121,7 @@ void ConstraintInserter::retriangulate(int a, int e, int edge) {
   new_triangles_.clear();
   triangulate_chain(a, e, left_);
   const int first_left = new_triangles_.front();  // (a, e, c): holds a -> e
-  std::reverse(right_.begin(), right_.end());      // left of e -> a, from e to a
+  std::reverse(right_.begin(), right_.end());     // left of e -> a, from e to a
   triangulate_chain(e, a, right_);
 
   pending_.clear();
@@ -171,11 +172,10 @@ void ConstraintInserter::triangulate_chain(int u, int v, const std::vector<int>&
 
 void ConstraintInserter::throw_crossing(int edge, Handle crossed) const {
   const int other = mesh_.constraint(crossed);
-  throw Error(ErrorKind::Infeasible,
-              "constraint edges " + std::to_string(edges_[2 * edge]) + "-" +
-                  std::to_string(edges_[2 * edge + 1]) + " and " +
-                  std::to_string(edges_[2 * other]) + "-" + std::to_string(edges_[2 * other + 1]) +
-                  " cross");
+  throw Error(ErrorKind::Infeasible, "constraint edges " + std::to_string(edges_[2 * edge]) + "-" +
+                                         std::to_string(edges_[2 * edge + 1]) + " and " +
+                                         std::to_string(edges_[2 * other]) + "-" +
+                                         std::to_string(edges_[2 * other + 1]) + " cross");
 }
 
 }  // namespace tetmesh::plc::cdt2d

@@ -24,8 +24,7 @@ namespace tetmesh::plc::cdt2d {
 class ConstraintInserter {
  public:
   // `edges` holds 2 vertex ids per constraint edge (checked: in range, distinct ends).
-  ConstraintInserter(TriMesh2d& mesh, const std::vector<int>& edges)
-      : mesh_(mesh), edges_(edges) {}
+  ConstraintInserter(TriMesh2d& mesh, const std::vector<int>& edges) : mesh_(mesh), edges_(edges) {}
 
   // Makes constraint edge `edge` (a union of) marked triangle edges. Throws
   // Error{Infeasible} "constraint edges a-b and c-d cross" when it crosses a marked edge.
@@ -55,9 +54,9 @@ class ConstraintInserter {
   const std::vector<int>& edges_;
   std::uint32_t stamp_counter_ = 0;
   std::vector<std::uint32_t> stamp_;
-  std::vector<int> crossed_;            // triangles a-b crosses
-  std::vector<int> left_, right_;       // chain vertices, from a to the end vertex
-  std::vector<Range> ranges_;           // work list of triangulate_chain
+  std::vector<int> crossed_;       // triangles a-b crosses
+  std::vector<int> left_, right_;  // chain vertices, from a to the end vertex
+  std::vector<Range> ranges_;      // work list of triangulate_chain
   std::vector<int> new_triangles_;
   std::unordered_map<std::uint64_t, Outside> boundary_;  // (from, to) of the cavity's rim
   std::unordered_map<std::uint64_t, Handle> pending_;    // new edges still without a twin

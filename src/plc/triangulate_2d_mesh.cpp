@@ -54,8 +54,8 @@ std::string TriMesh2d::check() const {
     const std::string name = "triangle " + std::to_string(t);
     for (int k = 0; k < 2; ++k)
       if (v_[3 * t + k] == kGhost) return name + " has the ghost outside corner 2";
-    if (!is_ghost(t) && predicates::orient2d(point(v_[3 * t]), point(v_[3 * t + 1]),
-                                             point(v_[3 * t + 2])) <= 0)
+    if (!is_ghost(t) &&
+        predicates::orient2d(point(v_[3 * t]), point(v_[3 * t + 1]), point(v_[3 * t + 2])) <= 0)
       return name + " is not counterclockwise";
     for (int i = 0; i < 3; ++i) {
       const Handle h = 3 * t + i, o = n_[h];

@@ -16,14 +16,13 @@ int hole_triangle(const TriMesh2d& mesh, const double* p, int start, std::uint32
   Handle on_edge = -1;
   for (int i = 0; i < 3; ++i) {
     const Handle h = 3 * t + i;
-    if (predicates::orient2d(mesh.point(mesh.origin(h)), mesh.point(mesh.destination(h)), p) ==
-        0) {
+    if (predicates::orient2d(mesh.point(mesh.origin(h)), mesh.point(mesh.destination(h)), p) == 0) {
       ++zeros;
       on_edge = h;
     }
   }
   if (zeros == 0) return t;
-  if (zeros > 1) return kNoTriangle;  // on a vertex
+  if (zeros > 1) return kNoTriangle;                               // on a vertex
   if (mesh.origin(on_edge) < mesh.destination(on_edge)) return t;  // t is left of the edge
   const int other = triangle_of(mesh.neighbor(on_edge));
   return mesh.is_ghost(other) ? t : other;

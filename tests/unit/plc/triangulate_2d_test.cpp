@@ -77,8 +77,7 @@ bool inside_loop(const Graph2d& g, const std::vector<int>& loop, double x, doubl
   for (std::size_t i = 0, j = loop.size() - 1; i < loop.size(); j = i++) {
     const double* p = at(g, loop[i]);
     const double* q = at(g, loop[j]);
-    if ((p[1] > y) != (q[1] > y) && x < (q[0] - p[0]) * (y - p[1]) / (q[1] - p[1]) + p[0])
-      in = !in;
+    if ((p[1] > y) != (q[1] > y) && x < (q[0] - p[0]) * (y - p[1]) / (q[1] - p[1]) + p[0]) in = !in;
   }
   return in;
 }
@@ -107,8 +106,8 @@ std::set<Edge> constraint_pieces(const Graph2d& g) {
     const double lo = std::min(at(g, a)[axis], at(g, b)[axis]);
     const double hi = std::max(at(g, a)[axis], at(g, b)[axis]);
     for (int v = 0; v < n; ++v)
-      if (v != a && v != b && orient2d(at(g, a), at(g, b), at(g, v)) == 0 &&
-          lo < at(g, v)[axis] && at(g, v)[axis] < hi)
+      if (v != a && v != b && orient2d(at(g, a), at(g, b), at(g, v)) == 0 && lo < at(g, v)[axis] &&
+          at(g, v)[axis] < hi)
         on.emplace_back(at(g, v)[axis], v);
     std::sort(on.begin(), on.end());
     for (std::size_t i = 0; i + 1 < on.size(); ++i)
@@ -120,8 +119,8 @@ std::set<Edge> constraint_pieces(const Graph2d& g) {
 // Checks what every output must satisfy: indices in range, counterclockwise triangles, each
 // directed edge at most once, the constrained Delaunay property (exact incircle) on every
 // interior edge that is no constraint piece, and every piece in `must_have` a triangle edge.
-void expect_valid_cdt(const Graph2d& g, const std::vector<int>& tris,
-                      const std::set<Edge>& pieces, const std::set<Edge>& must_have) {
+void expect_valid_cdt(const Graph2d& g, const std::vector<int>& tris, const std::set<Edge>& pieces,
+                      const std::set<Edge>& must_have) {
   ASSERT_EQ(tris.size() % 3, 0u);
   const int n = static_cast<int>(g.xy.size() / 2);
   std::map<Edge, int> apex;  // directed edge -> the third corner of its triangle
@@ -166,8 +165,8 @@ TEST(Triangulate2d, UnitSquareCocircularCornersGivesTwoTriangles) {
 // as constraints the same points give 2 * interior + boundary - 2 triangles.
 TEST(Triangulate2d, WithoutConstraintsEverythingIsOutside) {
   Graph2d g;
-  for (const auto& [x, y] : std::vector<std::pair<double, double>>{
-           {0, 0}, {3, 0}, {3, 2}, {0, 2}, {1, 1}, {2, 1}})
+  for (const auto& [x, y] :
+       std::vector<std::pair<double, double>>{{0, 0}, {3, 0}, {3, 2}, {0, 2}, {1, 1}, {2, 1}})
     add_vertex(g, x, y);
   EXPECT_TRUE(triangulate_2d(g).empty());
   add_loop(g, {0, 1, 2, 3});
@@ -457,8 +456,8 @@ TEST(Triangulate2d, MalformedInputThrowsInputErrors) {
   add_polygon(g, {{0, 0}, {1, 0}, {1, 1}, {0, 1}});
   Graph2d dup = g;
   add_vertex(dup, 1, 0);
-  EXPECT_EQ(kind_of(dup), std::make_pair(ErrorKind::Input,
-                                         std::string("vertices 1 and 4 coincide")));
+  EXPECT_EQ(kind_of(dup),
+            std::make_pair(ErrorKind::Input, std::string("vertices 1 and 4 coincide")));
   Graph2d bad_index = g;
   add_edge(bad_index, 0, 9);
   EXPECT_EQ(kind_of(bad_index).first, ErrorKind::Input);
