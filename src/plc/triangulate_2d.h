@@ -21,6 +21,18 @@ struct Graph2d {
 // point. A vertex lying exactly inside a constraint edge splits that edge. Cocircular vertices
 // get some valid Delaunay choice. Vertices outside the remaining region are simply unused.
 // Throws Error{Infeasible} when two constraint edges cross, naming both (vertex indices).
+//
+// Details (implementation: triangulate_2d.cpp and the triangulate_2d_*.h it names):
+//  * all vertices collinear, or fewer than 3: returns no triangles;
+//  * nothing is kept unless constraint edges enclose it (no edges: no triangles);
+//  * a hole point outside the convex hull or exactly on a vertex is ignored; one exactly
+//    inside an edge removes the triangle left of the edge directed from its lower to its higher
+//    vertex index (the only triangle on a hull edge) and what that triangle reaches;
+//  * duplicate and overlapping constraint edges are fine; they are unions of the same pieces;
+//  * throws Error{Input} for an odd-sized array, a non-finite coordinate, an edge naming a
+//    vertex out of range or the same vertex twice, and two vertices that coincide
+//    ("vertices 3 and 8 coincide");
+//  * n vertices take O(n log n) in practice (BRIO + Hilbert insertion order, walks).
 std::vector<int> triangulate_2d(const Graph2d& graph);
 
 }  // namespace tetmesh::plc
