@@ -15,6 +15,7 @@
 
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "tetmesh/mesh_data.h"
 
@@ -53,6 +54,13 @@ void read_vol(const std::string& path, MeshData& m);
 void read_var(const std::string& path, MeshData& m);
 void read_neigh(const std::string& path, MeshData& m);
 void read_add_node(const std::string& path, MeshData& m);
+// .node readers that also hand back warnings ("file:line: ..."), appended to `warnings`: a point
+// number out of sequence is accepted, as TetGen reads points in file order and ignores their
+// numbers after the first (which still fixes the numbering, 0 or 1). The overloads above drop
+// the warnings; .poly/.smesh point lists are read the same way, without a warning channel.
+void parse_node(std::string_view text, const std::string& name, MeshData& m,
+                std::vector<std::string>& warnings);
+void read_node(const std::string& path, MeshData& m, std::vector<std::string>& warnings);
 
 void write_node(const std::string& path, const MeshData& m, const WriteOptions& w);
 void write_poly(const std::string& path, const MeshData& m, const WriteOptions& w);

@@ -1,4 +1,7 @@
 // .node files (manual 4.1.1) and -i point files, which use the same format.
+#include <string>
+#include <vector>
+
 #include "io/file_text.h"
 #include "io/format_checks.h"
 #include "io/node_list.h"
@@ -8,7 +11,8 @@
 
 namespace tetmesh::io {
 
-void parse_node(std::string_view text, const std::string& name, MeshData& m) {
+void parse_node(std::string_view text, const std::string& name, MeshData& m,
+                std::vector<std::string>& warnings) {
   TextReader r(text, name);
   detail::NodeList list = detail::read_node_list(r, /*rest_is_points=*/true);
   detail::expect_end_of_text(r, "the points the header declares");
@@ -17,6 +21,12 @@ void parse_node(std::string_view text, const std::string& name, MeshData& m) {
   m.point_attributes = std::move(list.attributes);
   m.point_markers = std::move(list.markers);
   if (list.first_number >= 0) m.first_number = list.first_number;
+  warnings.insert(warnings.end(), list.warnings.begin(), list.warnings.end());
+}
+
+void parse_node(std::string_view text, const std::string& name, MeshData& m) {
+  std::vector<std::string> ignored;
+  parse_node(text, name, m, ignored);
 }
 
 void parse_add_node(std::string_view text, const std::string& name, MeshData& m) {
@@ -31,6 +41,10 @@ void parse_add_node(std::string_view text, const std::string& name, MeshData& m)
 
 void read_node(const std::string& path, MeshData& m) {
   parse_node(detail::FileText(path).view(), path, m);
+}
+
+void read_node(const std::string& path, MeshData& m, std::vector<std::string>& warnings) {
+  parse_node(detail::FileText(path).view(), path, m, warnings);
 }
 
 void read_add_node(const std::string& path, MeshData& m) {

@@ -69,9 +69,25 @@ NodeList read_node_list(TextReader& r, bool rest_is_points) {
   if (has_markers) memory::reserve_huge(list.markers, room);
   if (rest_is_points && count > 0 && scan_rest(r, count, list, has_markers)) return list;
 
+  // The first number fixes the numbering (0 or 1); later ones are only compared: TetGen reads
+  // points in file order whatever they say, so a number out of sequence is a warning.
   ItemNumbering numbering("point");
+  long long out_of_sequence = 0;
+  std::string first_warning;
   for (int i = 0; i < count; ++i) {
-    numbering.next(r, i, count, "points");
+    if (i == 0) {
+      numbering.next(r, i, count, "points");
+    } else {
+      if (!r.next_record())
+        r.fail("unexpected end of file: " + std::to_string(i) + " of " + std::to_string(count) +
+               " points read");
+      const int number = r.take_int("point number");
+      const long long expected = static_cast<long long>(numbering.first()) + i;
+      if (number != expected && out_of_sequence++ == 0)
+        first_warning = r.name() + ":" + std::to_string(r.line()) + ": point number " +
+                        std::to_string(number) + " is out of sequence (expected " +
+                        std::to_string(expected) + "); points are taken in file order";
+    }
     for (int k = 0; k < 3; ++k) list.points.push_back(r.take_double("coordinate"));
     for (int k = 0; k < list.num_attributes; ++k)
       list.attributes.push_back(r.take_double("point attribute"));
@@ -79,6 +95,11 @@ NodeList read_node_list(TextReader& r, bool rest_is_points) {
     if (!r.at_record_end()) expect_record_end(r, "point " + std::to_string(numbering.first() + i));
   }
   list.first_number = numbering.first();
+  if (out_of_sequence > 0)
+    list.warnings.push_back(first_warning + (out_of_sequence > 1
+                                                 ? " (" + std::to_string(out_of_sequence) +
+                                                       " point numbers out of sequence)"
+                                                 : std::string()));
   return list;
 }
 

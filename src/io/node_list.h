@@ -20,6 +20,9 @@ struct NodeList {
   int num_attributes = 0;
   std::vector<double> attributes;
   std::vector<int> markers;  // empty when the header declares no markers
+  // "name:line: ..." for what TetGen accepts but a careful writer would not do: point numbers
+  // out of sequence (TetGen takes points in file order and ignores numbers after the first).
+  std::vector<std::string> warnings;
 };
 
 // Reads the header (the next record) and the point lines after it. `rest_is_points` says that

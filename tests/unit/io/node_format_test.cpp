@@ -115,9 +115,26 @@ TEST(NodeFormat, ErrorNumberingStart) {
   expect_input_error(parse_node, "1 3 0 0\n2 0 0 0\n", "s.node", {"s.node:2:", "point", "0 or 1"});
 }
 
-TEST(NodeFormat, ErrorNonConsecutive) {
-  expect_input_error(parse_node, "3 3\n1 0 0 0\n2 1 0 0\n4 0 1 0\n", "gap.node",
-                     {"gap.node:4:", "point 4", "expected 3"});
+// TetGen reads points in file order and ignores their numbers after the first: a gap, a
+// repeat or a negative number is accepted, with one warning naming the first such line.
+TEST(NodeFormat, OutOfSequenceNumbersAreTakenInFileOrderWithAWarning) {
+  MeshData m;
+  std::vector<std::string> warnings;
+  parse_node("4 3\n1 0 0 0\n2 1 0 0\n4 0 1 0\n-3 0 0 1\n", "gap.node", m, warnings);
+  EXPECT_EQ(m.points, (std::vector<double>{0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1}));
+  EXPECT_EQ(m.first_number, 1);
+  ASSERT_EQ(warnings.size(), 1u);
+  for (const char* part : {"gap.node:4:", "point number 4", "expected 3", "file order",
+                           "(2 point numbers out of sequence)"})
+    EXPECT_NE(warnings[0].find(part), std::string::npos) << part << " in " << warnings[0];
+  // In sequence: no warning; the overload without a channel accepts the same file.
+  warnings.clear();
+  parse_node("2 3\n0 0 0 0\n1 1 0 0\n", "ok.node", m, warnings);
+  EXPECT_TRUE(warnings.empty());
+  EXPECT_EQ(m.first_number, 0);
+  MeshData quiet;
+  parse_node("3 3\n1 0 0 0\n1 1 0 0\n1 0 1 0\n", "same.node", quiet);
+  EXPECT_EQ(quiet.num_points(), 3u);
 }
 
 TEST(NodeFormat, ErrorTruncated) {

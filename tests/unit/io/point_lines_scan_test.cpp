@@ -128,19 +128,29 @@ TEST(PointLinesScan, ErrorsInTheSecondHalfNameTheirLine) {
   bad.insert(at + 8, "q");
   expect_input_error(parse_node, bad, "big.node",
                      {"big.node:" + std::to_string(line) + ":", "coordinate"});
+  // A number out of sequence there: the fast scan refuses, the TextReader loop takes the
+  // points in file order (as TetGen does) and warns with the line.
   std::string skipped = good;
   skipped.replace(at + 1, 6, "100001");
-  expect_input_error(parse_node, skipped, "big.node",
-                     {"big.node:" + std::to_string(line) + ":", "out of sequence"});
+  MeshData fast, slow;
+  std::vector<std::string> warnings;
+  parse_node(skipped, "big.node", slow, warnings);
+  parse_node(good, "big.node", fast);
+  EXPECT_EQ(slow.points, fast.points);
+  ASSERT_EQ(warnings.size(), 1u);
+  EXPECT_NE(warnings[0].find("big.node:" + std::to_string(line) + ":"), std::string::npos)
+      << warnings[0];
+  EXPECT_NE(warnings[0].find("out of sequence"), std::string::npos) << warnings[0];
   expect_input_error(parse_node, good + "110001 0 0 0\n", "big.node",
                      {"unexpected data after the points"});
   expect_input_error(parse_node, good.substr(0, good.rfind("\n109999") + 1), "big.node",
                      {"unexpected end of file", "of 110000 points read"});
 }
 
-TEST(PointLinesScan, NegativePointNumbersAreRejectedAsByTheTextReader) {
+TEST(PointLinesScan, NegativePointNumbersAreTreatedAsByTheTextReader) {
   // Found in review: "no line yet" was first_number < 0, so each negative number restarted the
-  // numbering and such files were accepted.
+  // numbering in the fast scan. A negative first number is an error; a later one is out of
+  // sequence, which the TextReader loop accepts with a warning (the fast scan refuses it).
   expect_input_error(parse_node, "3 3 0 0\n-7 0 0 0\n-9 1 0 0\n1 0 1 0\n", "neg.node",
                      {"neg.node:2:", "-7"});
   expect_input_error(parse_node, "3 3 0 0\n-1 0 0 0\n0 1 0 0\n1 0 1 0\n", "neg.node",
@@ -151,7 +161,12 @@ TEST(PointLinesScan, NegativePointNumbersAreRejectedAsByTheTextReader) {
   const std::size_t mid = good.find('\n', good.size() / 2) + 1;
   std::string bad = good.substr(0, mid) + "-77777 0 0 0\n" + good.substr(mid);
   bad.erase(bad.rfind("\n200000") + 1);
-  expect_input_error(parse_node, bad, "big.node", {"-77777"});
+  MeshData m;
+  std::vector<std::string> warnings;
+  parse_node(bad, "big.node", m, warnings);
+  EXPECT_EQ(m.num_points(), n);
+  ASSERT_EQ(warnings.size(), 1u);
+  EXPECT_NE(warnings[0].find("point number -77777"), std::string::npos) << warnings[0];
 }
 
 // Outcome of a parse: the points, or the error message.
