@@ -1,9 +1,11 @@
 // tetcheck — validates a tetrahedral mesh (TetGen files from any tool) with tetverify.
 //   tetcheck MESHBASE [--input X.node | --plc X.poly|.smesh|.off|.stl|.ply|.mesh] [--delaunay]
 //            [--cdt] [--regions] [--distinct-regions] [--bounds] [--quality Q] [--max-volume A]
+//            [--tolerance T] [--steiner-ulps N] [--checks NAME,...]
 // Reads MESHBASE.node and MESHBASE.ele, and MESHBASE.face / .neigh / .vol when they exist; or
 // a Medit volume mesh MESHBASE.mesh (its Triangles become the listed faces with their refs).
 // Exit status: 0 every check passed, 1 a check failed, 2 bad usage or unreadable input.
+#include <algorithm>
 #include <chrono>
 #include <cstdlib>
 #include <exception>
@@ -11,6 +13,7 @@
 #include <iostream>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "tetmesh/error.h"
 #include "tetmesh/io.h"
@@ -25,7 +28,8 @@ constexpr int kExitUnreadable = 2;
 const char* const kUsage =
     "usage: tetcheck MESHBASE [--input X.node | --plc X.poly] [--delaunay | --cdt] [--regions]\n"
     "                [--distinct-regions] [--bounds] [--quality Q] [--max-volume A] [--json]\n"
-    "                [--timing] [--max-offenders N]\n"
+    "                [--timing] [--max-offenders N] [--tolerance T] [--steiner-ulps N]\n"
+    "                [--checks NAME,NAME...]\n"
     "  reads MESHBASE.node, MESHBASE.ele and, when present, MESHBASE.face, .neigh and .vol;\n"
     "  or the Medit volume mesh MESHBASE.mesh\n"
     "  --input X.node  the point set the mesh was made from (default: the mesh's own points)\n"
@@ -38,6 +42,16 @@ const char* const kUsage =
     "  --bounds        .vol per-tet bounds, region volume bounds, .var area/length bounds\n"
     "  --quality Q     check radius-edge ratio <= Q for every tet (exactly)\n"
     "  --max-volume A  check tet volume <= A (exactly)\n"
+    "  --tolerance T   with --plc: points may lie T x (input box diagonal) off their facet or\n"
+    "                  segment; facets planar only within that are accepted, and adjacent\n"
+    "                  coplanar-within-T facets whose shared edge the mesh dropped count as\n"
+    "                  merged (tetgen without -M). The conformity note lists the merged\n"
+    "                  facets and how far the boundary moved from the input facets\n"
+    "  --steiner-ulps N  without --tolerance: how far Steiner points (mesh vertices at no\n"
+    "                  input point) may lie off their facet or segment, in ulps of the\n"
+    "                  input's largest |coordinate| (default 8); input points stay exact\n"
+    "  --checks A,B    run and report only these checks, e.g. --checks regions,holes\n"
+    "                  (naming one turns its group on: regions, cdt, delaunay, bounds)\n"
     "  --json          print the results as JSON\n"
     "  --max-offenders N  offending items listed per check (default 10)\n"
     "  --timing        print the time spent reading and in each check to stderr\n"
@@ -92,6 +106,49 @@ bool parse_positive(const char* text, double* out) {
   return true;
 }
 
+// Every check by name, and the group a name turns on (tetcheck --checks).
+struct CheckName {
+  const char* name;
+  enum Group { kValidity, kPlc, kCdt, kRegions, kDelaunay, kQuality, kVolume, kBounds } group;
+};
+const CheckName kChecks[] = {
+    {"indices", CheckName::kValidity},        {"orientation", CheckName::kValidity},
+    {"face_sharing", CheckName::kValidity},   {"closed_boundary", CheckName::kValidity},
+    {"neighbors", CheckName::kValidity},      {"trifaces", CheckName::kValidity},
+    {"volume", CheckName::kValidity},         {"conformity", CheckName::kPlc},
+    {"segments", CheckName::kPlc},            {"face_markers", CheckName::kPlc},
+    {"constrained_delaunay", CheckName::kCdt}, {"regions", CheckName::kRegions},
+    {"holes", CheckName::kRegions},           {"delaunay", CheckName::kDelaunay},
+    {"vertex_set", CheckName::kDelaunay},     {"convex_hull", CheckName::kDelaunay},
+    {"cgal_identity", CheckName::kDelaunay},  {"radius_edge", CheckName::kQuality},
+    {"max_volume", CheckName::kVolume},       {"tet_volume_bounds", CheckName::kBounds},
+    {"region_volume", CheckName::kBounds},    {"facet_area", CheckName::kBounds},
+    {"segment_length", CheckName::kBounds}};
+
+// Splits "a,b" into names, checks each and turns its group on. Empty string: fine.
+std::string select_checks(const std::string& list, tetverify::VerifyRequest& req) {
+  std::size_t start = 0;
+  while (start <= list.size()) {
+    std::size_t end = std::min(list.find(',', start), list.size());
+    std::string name = list.substr(start, end - start);
+    start = end + 1;
+    const CheckName* found = nullptr;
+    for (const CheckName& c : kChecks)
+      if (name == c.name) found = &c;
+    if (!found) return "unknown check '" + name + "' in --checks";
+    req.checks.push_back(name);
+    if (found->group == CheckName::kCdt) req.cdt = true;
+    if (found->group == CheckName::kRegions) req.regions = true;
+    if (found->group == CheckName::kDelaunay) req.delaunay = true;
+    if (found->group == CheckName::kBounds) req.size_bounds = true;
+    if (found->group == CheckName::kQuality && !(req.max_radius_edge > 0))
+      return "--checks radius_edge needs --quality Q";
+    if (found->group == CheckName::kVolume && !(req.max_volume > 0))
+      return "--checks max_volume needs --max-volume A";
+  }
+  return "";
+}
+
 int usage_error(const std::string& why) {
   std::cerr << "tetcheck: " << why << "\n" << kUsage;
   return kExitUnreadable;
@@ -100,7 +157,8 @@ int usage_error(const std::string& why) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string base, input_path, plc_path;
+  std::string base, input_path, plc_path, checks;
+  bool checks_given = false;
   bool json = false, timing = false;
   tetverify::VerifyRequest req;
   for (int i = 1; i < argc; ++i) {
@@ -138,6 +196,15 @@ int main(int argc, char** argv) {
       if (!v || !parse_positive(v, &n) || n != static_cast<double>(static_cast<long>(n)))
         return usage_error("--max-offenders needs a positive whole number");
       req.max_offenders = static_cast<std::size_t>(n);
+    } else if (a == "--checks") {
+      const char* v = value();
+      if (!v) return usage_error("--checks needs a list of check names");
+      checks = v;
+      checks_given = true;
+    } else if (a == "--tolerance" || a == "--steiner-ulps") {
+      const char* v = value();
+      double* target = a == "--tolerance" ? &req.tolerance : &req.steiner_ulps;
+      if (!v || !parse_positive(v, target)) return usage_error(a + " needs a positive number");
     } else if (a == "--quality" || a == "--max-volume") {
       const char* v = value();
       double* target = a == "--quality" ? &req.max_radius_edge : &req.max_volume;
@@ -152,8 +219,13 @@ int main(int argc, char** argv) {
   }
   if (base.empty()) return usage_error("no MESHBASE given");
   if (!input_path.empty() && !plc_path.empty()) return usage_error("give --input or --plc, not both");
+  if (checks_given) {
+    std::string why = select_checks(checks, req);
+    if (!why.empty()) return usage_error(why);
+  }
   if ((req.cdt || req.regions) && plc_path.empty())
     return usage_error("--cdt and --regions need --plc");
+  if (req.tolerance > 0 && plc_path.empty()) return usage_error("--tolerance needs --plc");
 
   tetmesh::MeshData mesh, input;
   auto start = std::chrono::steady_clock::now();
@@ -161,7 +233,9 @@ int main(int argc, char** argv) {
     if (ends_with(base, ".mesh")) {
       read_medit_mesh(base, mesh);
     } else {
-      tetmesh::io::read_node(base + ".node", mesh);
+      std::vector<std::string> warnings;  // e.g. point numbers out of sequence (TetGen reads
+      tetmesh::io::read_node(base + ".node", mesh, warnings);  // points in file order)
+      for (const std::string& w : warnings) std::cerr << "tetcheck: warning: " << w << "\n";
       tetmesh::io::read_ele(base + ".ele", mesh);
       if (exists(base + ".face")) tetmesh::io::read_face(base + ".face", mesh);
       if (exists(base + ".neigh")) tetmesh::io::read_neigh(base + ".neigh", mesh);

@@ -28,6 +28,31 @@ using Point2 = K::Point_2;
 // std::call_once per node (12% of a 944k-tet run in CGAL's locking alone).
 using Exact = FT::ET;
 
+// b: the point farthest from a; c: the point making the largest triangle with a and b (in
+// doubles: a choice only, every test against the plane stays exact). Near-collinear first
+// points would tilt the plane of a facet that is planar only within a tolerance.
+void choose_large_triangle(const std::vector<double>& xyz, const std::vector<int>& ids, int a,
+                           int& b, int& c) {
+  auto at = [&](int i) { return &xyz[3 * static_cast<std::size_t>(i)]; };
+  auto sub = [](const double* p, const double* q) {
+    return std::array<double, 3>{p[0] - q[0], p[1] - q[1], p[2] - q[2]};
+  };
+  double far = -1, large = -1;
+  for (int i : ids) {
+    auto d = sub(at(i), at(a));
+    double len = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
+    if (len > far) far = len, b = i;
+  }
+  auto u = sub(at(b), at(a));
+  for (int i : ids) {
+    auto v = sub(at(i), at(a));
+    double x = u[1] * v[2] - u[2] * v[1], y = u[2] * v[0] - u[0] * v[2],
+           z = u[0] * v[1] - u[1] * v[0];
+    double area = x * x + y * y + z * z;
+    if (area > large && !collinear(at(a), at(b), at(i))) large = area, c = i;
+  }
+}
+
 }  // namespace
 
 struct FacetRegion::Impl {
@@ -37,6 +62,8 @@ struct FacetRegion::Impl {
   double area_scale = 1;          // true area / projected area, rounded (messages only)
   Cdt cdt;
   Exact covered = 0;
+  mutable Exact region_twice_area = -1;  // computed on first use
+  double max_off_plane = 0;
 
   Point2 project(const double* p) const {
     return Point2(p[(axis + 1) % 3], p[(axis + 2) % 3]);
@@ -53,7 +80,7 @@ struct FacetRegion::Impl {
 
 FacetRegion::FacetRegion(const std::vector<double>& xyz,
                          const std::vector<std::vector<int>>& polygons,
-                         const std::vector<double>& holes)
+                         const std::vector<double>& holes, double planar_tolerance)
     : impl_(std::make_unique<Impl>()) {
   Impl& m = *impl_;
   auto at = [&](int i) { return &xyz[3 * static_cast<std::size_t>(i)]; };
@@ -70,16 +97,21 @@ FacetRegion::FacetRegion(const std::vector<double>& xyz,
     m.problem = "all its points are collinear";
     return;
   }
+  if (planar_tolerance > 0) choose_large_triangle(xyz, ids, a, b, c);
   for (int k = 0; k < 3; ++k) {
     m.plane[k] = at(a)[k];
     m.plane[3 + k] = at(b)[k];
     m.plane[6 + k] = at(c)[k];
   }
-  for (int i : ids)
-    if (!on_plane(at(i))) {
-      m.problem = "point " + std::to_string(i) + " is not on the plane of the others";
+  for (int i : ids) {
+    double d = 0;
+    if (!near_plane(at(i), planar_tolerance, &d)) {
+      m.problem = "point " + std::to_string(i) + " is not on the plane of the others" +
+                  (planar_tolerance > 0 ? " (within the tolerance)" : "");
       return;
     }
+    m.max_off_plane = std::max(m.max_off_plane, d);
+  }
   // Normal n = (b - a) x (c - a), exactly; project along its largest component.
   FT u[3], v[3];
   for (int k = 0; k < 3; ++k) {
@@ -147,6 +179,22 @@ bool FacetRegion::on_plane(const double* p) const {
   return orient3d(q, q + 3, q + 6, p) == 0;
 }
 
+bool FacetRegion::near_plane(const double* p, double bound, double* distance) const {
+  *distance = 0;
+  if (on_plane(p)) return true;
+  const double* q = impl_->plane.data();
+  bool near = plane_distance_at_most(q, q + 3, q + 6, p, bound > 0 ? bound : 0, distance);
+  return bound > 0 && near;
+}
+
+double FacetRegion::max_off_plane() const { return impl_->max_off_plane; }
+
+double FacetRegion::distance(const double* p) const {
+  double d = 0;
+  near_plane(p, 0, &d);
+  return d;
+}
+
 int FacetRegion::locate_centroid(const double* a, const double* b, const double* c) const {
   const Impl& m = *impl_;
   if (!m.problem.empty() || m.cdt.dimension() < 2) return -1;
@@ -179,19 +227,30 @@ void FacetRegion::add_covering(const double* a, const double* b, const double* c
 
 int FacetRegion::compare_area(double* covered, double* region) const {
   const Impl& m = *impl_;
-  Exact total = 0;
-  for (auto f = m.cdt.finite_faces_begin(); f != m.cdt.finite_faces_end(); ++f) {
-    if (!f->info()) continue;
-    Exact p[3][2];
-    for (int k = 0; k < 3; ++k) {
-      p[k][0] = CGAL::exact(f->vertex(k)->point().x());
-      p[k][1] = CGAL::exact(f->vertex(k)->point().y());
+  if (m.region_twice_area < 0) {
+    Exact sum = 0;
+    for (auto f = m.cdt.finite_faces_begin(); f != m.cdt.finite_faces_end(); ++f) {
+      if (!f->info()) continue;
+      Exact p[3][2];
+      for (int k = 0; k < 3; ++k) {
+        p[k][0] = CGAL::exact(f->vertex(k)->point().x());
+        p[k][1] = CGAL::exact(f->vertex(k)->point().y());
+      }
+      sum += Impl::twice_area(p[0], p[1], p[2]);
     }
-    total += Impl::twice_area(p[0], p[1], p[2]);
+    m.region_twice_area = sum;
   }
+  const Exact& total = m.region_twice_area;
   *covered = CGAL::to_double(m.covered) / 2 * m.area_scale;
   *region = CGAL::to_double(total) / 2 * m.area_scale;
   return m.covered < total ? -1 : (total < m.covered ? 1 : 0);
+}
+
+double FacetRegion::area_difference() const {
+  double covered = 0, region = 0;
+  compare_area(&covered, &region);
+  const Impl& m = *impl_;
+  return CGAL::to_double(m.covered - m.region_twice_area) / 2 * m.area_scale;
 }
 
 std::vector<std::array<int, 3>> FacetRegion::region_triangles() const {

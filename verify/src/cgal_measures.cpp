@@ -96,10 +96,11 @@ Rational cone_sum(const std::vector<WeightedTriangle>& faces) {
 
 int compare_cone_volumes(const std::vector<WeightedTriangle>& a,
                          const std::vector<WeightedTriangle>& b, double* volume_a,
-                         double* volume_b) {
+                         double* volume_b, double* difference) {
   Rational sa = cone_sum(a), sb = cone_sum(b);
   *volume_a = CGAL::to_double(sa / Rational(6));
   *volume_b = CGAL::to_double(sb / Rational(6));
+  if (difference) *difference = CGAL::to_double((sa - sb) / Rational(6));
   return sa < sb ? -1 : (sb < sa ? 1 : 0);
 }
 

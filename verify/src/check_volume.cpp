@@ -7,6 +7,7 @@
 // 4 outward faces; over the whole mesh a face listed in opposite directions by two tets
 // cancels, so sum(tet volumes) = sum over MeshTopology::net_faces of weight * cone volume.
 // This is an identity for any tet list, valid or not, and leaves only the boundary to sum.
+#include <cmath>
 #include <sstream>
 
 #include "checks.h"
@@ -22,6 +23,28 @@ std::array<double, 9> corners(const std::vector<double>& xyz, const std::array<i
   return c;
 }
 
+// Total area of the mesh's boundary faces (rounded).
+double boundary_area(Context& ctx) {
+  double sum = 0;
+  for (int tf : ctx.topology().boundary) {
+    std::array<int, 3> v = outward_face(ctx.mesh(), tf);
+    const double *a = ctx.point(v[0]), *b = ctx.point(v[1]), *c = ctx.point(v[2]);
+    double u[3], w[3];
+    for (int k = 0; k < 3; ++k) u[k] = b[k] - a[k], w[k] = c[k] - a[k];
+    sum += std::hypot(u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2],
+                      u[0] * w[1] - u[1] * w[0]) / 2;
+  }
+  return sum;
+}
+
+bool boundary_has_steiner_points(Context& ctx) {
+  const PlcFacets& plc = ctx.plc();
+  for (int tf : ctx.topology().boundary)
+    for (int v : outward_face(ctx.mesh(), tf))
+      if (plc.steiner[v]) return true;
+  return false;
+}
+
 // The PLC's enclosed volume minus holes, from the facets alone (plc_domain.h).
 CheckResult check_plc_volume(Context& ctx) {
   const PlcFacets& plc = ctx.plc();
@@ -33,14 +56,26 @@ CheckResult check_plc_volume(Context& ctx) {
   std::vector<exact::WeightedTriangle> mesh_faces;
   for (const auto& [f, weight] : ctx.topology().net_faces)
     mesh_faces.push_back({corners(ctx.mesh().points, f), weight});
-  double mesh_volume = 0, plc_volume = 0;
-  int cmp = exact::compare_cone_volumes(mesh_faces, domain.boundary, &mesh_volume, &plc_volume);
+  double mesh_volume = 0, plc_volume = 0, difference = 0;
+  int cmp = exact::compare_cone_volumes(mesh_faces, domain.boundary, &mesh_volume, &plc_volume,
+                                        &difference);
   std::ostringstream note;
   note.precision(17);
   note << "mesh volume " << mesh_volume << (cmp == 0 ? " == " : " != ")
        << "PLC volume minus holes " << plc_volume << " (exact comparison)";
+  // Boundary vertices off their facets by at most the bound move the volume by at most the
+  // boundary's area times the bound (factor 2 for room).
+  const double slack = 2 * plc.bound * boundary_area(ctx);
+  const bool tolerated = (plc.tolerant || boundary_has_steiner_points(ctx)) &&
+                         std::fabs(difference) <= slack;
+  if (cmp != 0) {
+    note.precision(3);
+    note << "; difference " << difference << (tolerated ? " within " : ", more than ") << slack
+         << " (2 x bound x boundary area: Steiner points" << (plc.tolerant ? ", tolerance" : "")
+         << ")";
+  }
   r.note = note.str();
-  if (cmp != 0)
+  if (cmp != 0 && !tolerated)
     out.item("mesh", -1, {},
              std::string("total tet volume is ") + (cmp < 0 ? "smaller" : "larger") +
                  " than the PLC's: " + note.str());

@@ -29,9 +29,22 @@ struct WeightedTriangle {
 };
 // Sign of (sum over `a` of weight * cone volume) - (same over `b`), computed exactly; the
 // doubles receive rounded values of both sums for messages.
+// `difference`, when given, receives (sum a - sum b) rounded once from the exact value (two
+// rounded sums would cancel to noise when they nearly agree).
 int compare_cone_volumes(const std::vector<WeightedTriangle>& a,
                          const std::vector<WeightedTriangle>& b, double* volume_a,
-                         double* volume_b);
+                         double* volume_b, double* difference = nullptr);
+
+// Exactly: is p within `bound` of the plane through a, b, c (not collinear)? Compared squared
+// and without division (det^2 <= bound^2 |n|^2); `distance` receives the rounded distance.
+bool plane_distance_at_most(const double* a, const double* b, const double* c, const double* p,
+                            double bound, double* distance);
+// Exactly: is p within `bound` of the line through a and b (a != b), and strictly ahead of v
+// and strictly before b along it ((p - v).(b - a) > 0 and (b - p).(b - a) > 0)? One step of a
+// walk along segment ab that tolerates rounded Steiner points; `distance` receives the rounded
+// distance of p from the line.
+bool segment_step_within(const double* a, const double* b, const double* v, const double* p,
+                         double bound, double* distance);
 
 // Exactly: is circumradius(a, b, c, d) <= q * (shortest edge)? The tet must be non-flat.
 // `ratio` receives a rounded radius-edge ratio for messages.

@@ -20,8 +20,11 @@ namespace tetverify::exact {
 class FacetRegion {
  public:
   // `xyz`: 3 doubles per point; `polygons`: point indices; `holes`: 3 doubles per hole point.
+  // `planar_tolerance` > 0 (tetcheck --tolerance): the points need only lie within that
+  // distance of the plane, which then goes through the facet's largest triangle of points
+  // (first point, farthest point, largest area) rather than through its first three.
   FacetRegion(const std::vector<double>& xyz, const std::vector<std::vector<int>>& polygons,
-              const std::vector<double>& holes);
+              const std::vector<double>& holes, double planar_tolerance = 0);
   ~FacetRegion();
   FacetRegion(FacetRegion&&) noexcept;
 
@@ -30,6 +33,13 @@ class FacetRegion {
   const std::string& problem() const;
   // Exactly on the facet's plane.
   bool on_plane(const double* p) const;
+  // Exactly on the plane (distance 0), or `bound` > 0 and within it (exact comparison);
+  // `distance` receives the rounded distance.
+  bool near_plane(const double* p, double bound, double* distance) const;
+  // Distance of p from the plane, rounded (for messages and choices, never for a verdict).
+  double distance(const double* p) const;
+  // Largest distance of a facet point from the plane (0 unless built with a tolerance).
+  double max_off_plane() const;
   // Where the centroid of triangle (a, b, c), whose corners are on the plane, lies:
   // +1 inside the region, 0 on a polygon edge or at a facet point, -1 outside.
   int locate_centroid(const double* a, const double* b, const double* c) const;
@@ -37,6 +47,8 @@ class FacetRegion {
   void add_covering(const double* a, const double* b, const double* c);
   // Sign of (covered area - region area), exact; the doubles receive the rounded true areas.
   int compare_area(double* covered, double* region) const;
+  // (covered area - region area), rounded once from the exact difference, in true area units.
+  double area_difference() const;
   // The region's triangles as point indices into `xyz` (-1: a point CGAL constructed where two
   // polygon edges cross, which a valid PLC does not have).
   std::vector<std::array<int, 3>> region_triangles() const;

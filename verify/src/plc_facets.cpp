@@ -7,6 +7,7 @@
 
 #include "context.h"
 #include "exact_geometry.h"
+#include "plc_steiner.h"
 
 namespace tetverify {
 namespace {
@@ -130,22 +131,97 @@ Adjacency mesh_edges(const Context& ctx) {
 
 // Walks from mesh vertex a to b along mesh edges whose far end lies strictly between the
 // current vertex and b (exactly). In a valid mesh that vertex is unique when it exists.
-void walk(const Context& ctx, const Adjacency& adj, int a, int b, PlcFacets::Segment& s) {
+// Failing that, a Steiner point (with a tolerance: any point) within plc.bound of the line,
+// strictly ahead along it, is the next step: the nearest such one along the segment.
+void walk(const Context& ctx, const Adjacency& adj, int a, int b, PlcFacets::Segment& s,
+          PlcFacets& plc, int segment) {
   std::vector<int> chain{a};
+  std::vector<std::pair<int, double>> offsets;
   int v = a;
+  const double *pa = ctx.point(a), *pb = ctx.point(b);
   while (v != b && chain.size() <= ctx.mesh().num_points()) {
     int step = -1;
     for (auto it = adj.begin(v); it != adj.end(v) && step < 0; ++it)
       if (*it == b || exact::strictly_between(ctx.point(v), ctx.point(*it), ctx.point(b)))
         step = *it;
+    double step_offset = 0, nearest = std::numeric_limits<double>::infinity();
+    for (auto it = adj.begin(v); it != adj.end(v) && step < 0 && plc.bound > 0; ++it) {
+      double d = 0;
+      if (!(plc.steiner[*it] || plc.tolerant) ||
+          !exact::segment_step_within(pa, pb, ctx.point(v), ctx.point(*it), plc.bound, &d))
+        continue;
+      double along = 0;
+      for (int k = 0; k < 3; ++k) along += (ctx.point(*it)[k] - pa[k]) * (pb[k] - pa[k]);
+      if (along < nearest) nearest = along, step = *it, step_offset = d;
+    }
     if (step < 0) {
       s.stuck = v;
       return;
     }
+    if (step_offset > 0) offsets.emplace_back(step, step_offset);
     chain.push_back(step);
     v = step;
   }
-  if (v == b) s.chain = std::move(chain);
+  if (v != b) return;
+  s.chain = std::move(chain);
+  for (const auto& [x, d] : offsets)
+    if (d > plc.segment_offset.distance) plc.segment_offset = {d, x, segment};
+}
+
+double triangle_area(const double* a, const double* b, const double* c) {
+  double u[3], v[3];
+  for (int k = 0; k < 3; ++k) u[k] = b[k] - a[k], v[k] = c[k] - a[k];
+  return std::hypot(u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2],
+                    u[0] * v[1] - u[1] * v[0]) / 2;
+}
+
+// Boundary faces on no facet: for each, the facet that holds its other corners (input corners
+// exactly or within a tolerance, its centroid not outside the region) with its Steiner corners
+// nearest; those farther than the bound are the stray points to name. Diagnosis only.
+void find_stray_points(Context& ctx, const FacetGrid& grid, PlcFacets& out) {
+  const MeshTopology& topo = ctx.topology();
+  std::vector<char> named(out.steiner.size(), 0);
+  const double wide = std::numeric_limits<double>::infinity();
+  std::size_t examined = 0;
+  for (int tf : topo.boundary) {
+    if (out.face_facet[tf] != kNoFacet || ++examined > 100000) continue;
+    std::array<int, 3> v = outward_face(ctx.mesh(), tf);
+    std::vector<int> candidates;
+    for (int x : v)
+      for (int f : grid.near(ctx.point(x))) candidates.push_back(f);
+    std::sort(candidates.begin(), candidates.end());
+    candidates.erase(std::unique(candidates.begin(), candidates.end()), candidates.end());
+    int best = -1;
+    double best_far = wide;
+    std::array<double, 3> best_d{};
+    for (int f : candidates) {
+      const exact::FacetRegion& region = out.regions[f];
+      if (!region.problem().empty()) continue;
+      std::array<double, 3> d{};
+      bool holds = true;
+      double far = 0;
+      for (int k = 0; k < 3 && holds; ++k) {
+        if (out.steiner[v[k]]) {
+          d[k] = region.distance(ctx.point(v[k]));
+          far = std::max(far, d[k]);
+        } else {
+          holds = region.near_plane(ctx.point(v[k]), out.tolerant ? out.bound : 0, &d[k]);
+        }
+      }
+      if (!holds || far >= best_far) continue;
+      if (region.locate_centroid(ctx.point(v[0]), ctx.point(v[1]), ctx.point(v[2])) < 0) continue;
+      best = f, best_far = far, best_d = d;
+    }
+    if (best < 0) continue;
+    for (int k = 0; k < 3; ++k) {
+      double within = 0;
+      if (!out.steiner[v[k]] || named[v[k]] ||
+          out.regions[best].near_plane(ctx.point(v[k]), out.bound, &within))
+        continue;
+      named[v[k]] = 1;
+      out.stray.push_back({v[k], best, best_d[k]});
+    }
+  }
 }
 
 // The positive tets whose closure contains p (exact orient3d against all four faces).
@@ -192,41 +268,90 @@ PlcFacets build_plc_facets(Context& ctx) {
   out.input_vertex.resize(input.num_points());
   for (std::size_t i = 0; i < input.num_points(); ++i)
     out.input_vertex[i] = index.find(&input.points[3 * i]);
+  set_steiner_bound(ctx, out);
 
   const std::size_t nf = input.facets.size();
   out.facet_faces.resize(nf);
+  const double planar_tolerance = out.tolerant ? out.bound : 0;
   for (const tetmesh::Facet& f : input.facets) {
-    out.regions.emplace_back(input.points, f.polygons, f.holes);
+    out.regions.emplace_back(input.points, f.polygons, f.holes, planar_tolerance);
     std::array<double, 6> box = empty_box();
+    double perimeter = 0;
     for (const auto& poly : f.polygons)
-      for (int i : poly) grow(box, &input.points[3 * static_cast<std::size_t>(i)]);
+      for (std::size_t k = 0; k < poly.size(); ++k) {
+        const double* p = &input.points[3 * static_cast<std::size_t>(poly[k])];
+        grow(box, p);
+        const double* q = &input.points[3 * static_cast<std::size_t>(poly[(k + 1) % poly.size()])];
+        if (poly.size() > 1) perimeter += std::hypot(p[0] - q[0], p[1] - q[1], p[2] - q[2]);
+      }
     out.bbox.push_back(box);
+    out.perimeter.push_back(perimeter);
   }
+  // Rounded Steiner points on a facet's border may stick out of its box by up to the bound.
+  std::vector<std::array<double, 6>> reach = out.bbox;
+  for (auto& b : reach)
+    for (int k = 0; k < 3; ++k) b[k] -= out.bound, b[3 + k] += out.bound;
 
-  const FacetGrid grid(out.bbox);
+  const FacetGrid grid(reach);
   const MeshTopology& topo = ctx.topology();
   out.face_facet.assign(topo.partner.size(), kNoFacet);
+  out.covered_area.assign(nf, 0);
+  out.inexact.assign(nf, 0);
+  // Whether vertex x is on facet f's plane: exactly, or within the bound when it may be off:
+  // a Steiner point, or with a tolerance any corner of a boundary face. Interior faces keep
+  // their input corners exact: the flat slivers a mesher leaves between nearly coplanar
+  // boundary facets have interior faces within any tolerance of both.
+  bool boundary_face = false;
+  auto on_plane = [&](int f, int x, double* d) {
+    const bool loose = out.steiner[x] || (out.tolerant && boundary_face);
+    return out.regions[f].near_plane(ctx.point(x), loose ? out.bound : 0, d);
+  };
+  std::vector<int> candidates;
   for (std::size_t tf = 0; tf < topo.partner.size(); ++tf) {
     int p = topo.partner[tf];
     if (p == kCrowded || (p >= 0 && p < static_cast<int>(tf))) continue;  // once per face
     std::array<int, 3> v = outward_face(mesh, static_cast<int>(tf));
     std::array<double, 6> box = empty_box();
     for (int x : v) grow(box, ctx.point(x));
-    for (int f : grid.near(ctx.point(v[0]))) {
+    boundary_face = p < 0;
+    // With a tolerance a face may reach out of its facet's box: the mesher merged facets and
+    // flipped an edge between them. Its centroid is still in one of them.
+    candidates.assign(grid.near(ctx.point(v[0])).begin(), grid.near(ctx.point(v[0])).end());
+    if (out.tolerant) {
+      for (int k = 1; k < 3; ++k)
+        for (int f : grid.near(ctx.point(v[k]))) candidates.push_back(f);
+      std::sort(candidates.begin(), candidates.end());
+      candidates.erase(std::unique(candidates.begin(), candidates.end()), candidates.end());
+    }
+    // The first facet holding the face (coplanar facets may overlap); with a tolerance the
+    // one whose plane is nearest, as nearly coplanar neighbours hold it too.
+    int chosen = kNoFacet;
+    std::array<double, 3> chosen_d{};
+    double nearest = std::numeric_limits<double>::infinity();
+    for (int f : candidates) {
       exact::FacetRegion& region = out.regions[f];
-      if (!contains(out.bbox[f], box) || !region.problem().empty()) continue;
-      if (!region.on_plane(ctx.point(v[0])) || !region.on_plane(ctx.point(v[1])) ||
-          !region.on_plane(ctx.point(v[2])))
+      if ((!out.tolerant && !contains(reach[f], box)) || !region.problem().empty()) continue;
+      std::array<double, 3> d{};
+      if (!on_plane(f, v[0], &d[0]) || !on_plane(f, v[1], &d[1]) || !on_plane(f, v[2], &d[2]))
         continue;
       int where = region.locate_centroid(ctx.point(v[0]), ctx.point(v[1]), ctx.point(v[2]));
       if (where == 0) out.straddling.push_back({static_cast<int>(tf), f});
-      if (where <= 0 || out.face_facet[tf] != kNoFacet) continue;  // coplanar facets overlap
-      out.face_facet[tf] = f;
-      if (p >= 0) out.face_facet[p] = f;
-      out.facet_faces[f].push_back(static_cast<int>(tf));
-      region.add_covering(ctx.point(v[0]), ctx.point(v[1]), ctx.point(v[2]));
+      const double far = std::max({d[0], d[1], d[2]});
+      if (where <= 0 || (chosen != kNoFacet && !(out.tolerant && far < nearest))) continue;
+      chosen = f, chosen_d = d, nearest = far;
+    }
+    if (chosen == kNoFacet) continue;
+    out.face_facet[tf] = chosen;
+    if (p >= 0) out.face_facet[p] = chosen;
+    out.facet_faces[chosen].push_back(static_cast<int>(tf));
+    out.regions[chosen].add_covering(ctx.point(v[0]), ctx.point(v[1]), ctx.point(v[2]));
+    out.covered_area[chosen] += triangle_area(ctx.point(v[0]), ctx.point(v[1]), ctx.point(v[2]));
+    for (int k = 0; k < 3; ++k) {
+      if (out.steiner[v[k]] || chosen_d[k] > 0) out.inexact[chosen] = 1;
+      if (chosen_d[k] > out.facet_offset.distance) out.facet_offset = {chosen_d[k], v[k], chosen};
     }
   }
+  find_stray_points(ctx, grid, out);
 
   // The domain from the facets alone, remembering which triangles belong to which facet.
   std::vector<std::array<int, 3>> triangles;
@@ -267,10 +392,12 @@ PlcFacets build_plc_facets(Context& ctx) {
       for (std::size_t k = 0; k < edges; ++k) {
         PlcFacets::Segment s{static_cast<int>(f), poly[k], poly[(k + 1) % poly.size()], {}, -1};
         int va = out.input_vertex[s.a], vb = out.input_vertex[s.b];
-        if (va >= 0 && vb >= 0 && va != vb) walk(ctx, adj, va, vb, s);
+        if (va >= 0 && vb >= 0 && va != vb)
+          walk(ctx, adj, va, vb, s, out, static_cast<int>(out.segments.size()));
         out.segments.push_back(std::move(s));
       }
     }
+  find_merged_facets(ctx, out);
 
   // Regions: flood fill across faces on no facet.
   const std::size_t nt = mesh.num_tets();

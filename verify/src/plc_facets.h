@@ -16,6 +16,34 @@ constexpr int kNoFacet = -1;
 
 struct PlcFacets {
   std::vector<int> input_vertex;              // per input point: mesh vertex there, or -1
+  // Steiner points: mesh vertices at no input point (exact coordinates). A Steiner point (or,
+  // with a tolerance, any point) counts as on a facet or segment within `bound` of it.
+  std::vector<char> steiner;  // per mesh vertex
+  long long num_steiner = 0;
+  double scale = 0;         // largest |coordinate| of the input points' bounding box
+  double scale_ulp = 0;     // one ulp of scale: offsets are reported in these units
+  double bound = 0;         // steiner_ulps ulps of scale, or tolerance * box diagonal
+  bool tolerant = false;    // VerifyRequest::tolerance > 0
+  struct Offset {
+    double distance = 0;
+    int vertex = -1, item = -1;  // the mesh vertex and its facet or segment index
+  };
+  Offset facet_offset, segment_offset;  // the largest offsets found on faces / chains
+  // Boundary faces on no facet whose Steiner corners lie too far from the facet holding the
+  // face's other corners (vertex, facet, rounded distance): the points to name.
+  struct Stray {
+    int vertex, facet;
+    double distance;
+  };
+  std::vector<Stray> stray;
+  std::vector<double> covered_area;  // per facet: area of the faces on it (rounded, 3D)
+  std::vector<double> perimeter;     // per facet: length of its polygon edges
+  std::vector<char> inexact;         // per facet: a face on it has a corner off its plane or
+                                     // a Steiner corner (areas may differ within the bound)
+  // With a tolerance: facets merged by the mesher (their shared segment is not in the mesh and
+  // they are coplanar within the bound); per facet its group's smallest facet, and the groups.
+  std::vector<int> merge_group;
+  std::vector<std::vector<int>> merged;
   std::vector<exact::FacetRegion> regions;    // per facet
   std::vector<std::array<double, 6>> bbox;    // per facet: min xyz, max xyz of its points
   // Per face incidence tf (both sides of a face): the facet whose region contains the face
@@ -40,6 +68,7 @@ struct PlcFacets {
     int facet, a, b;
     std::vector<int> chain;  // empty: not covered
     int stuck = -1;          // where the walk along it stopped (mesh vertex), or -1
+    bool merged = false;     // (tolerance) not covered: it lies between two merged facets
   };
   std::vector<Segment> segments;
 

@@ -1,56 +1,81 @@
 #include "tetverify/verify_mesh.h"
 
+#include <algorithm>
 #include <chrono>
 
 #include "checks.h"
 
 namespace tetverify {
+namespace {
+
+using CheckFunction = CheckResult (*)(Context&);
+struct NamedCheck {
+  const char* name;
+  CheckFunction run;
+};
+
+}  // namespace
 
 std::vector<CheckResult> verify_mesh(const tetmesh::MeshData& mesh, const tetmesh::MeshData* input,
                                      const VerifyRequest& req) {
   Context ctx(mesh, input, req);
   std::vector<CheckResult> out;
-  auto run = [&ctx](CheckResult (*check)(Context&)) {
+  auto wanted = [&req](const char* name) {
+    return req.checks.empty() ||
+           std::find(req.checks.begin(), req.checks.end(), name) != req.checks.end();
+  };
+  auto timed = [&ctx](CheckFunction check) {
     auto start = std::chrono::steady_clock::now();
     CheckResult r = check(ctx);
     r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     return r;
   };
+  auto run = [&](std::initializer_list<NamedCheck> checks) {
+    for (const NamedCheck& c : checks)
+      if (wanted(c.name)) out.push_back(timed(c.run));
+  };
   // indices and orientation run whenever anything does: the other checks rely on them.
-  CheckResult indices = run(check_indices);
-  CheckResult orientation = run(check_orientation);
+  CheckResult indices = timed(check_indices);
+  CheckResult orientation = timed(check_orientation);
   if (req.validity) {
-    out.push_back(std::move(indices));
-    out.push_back(std::move(orientation));
-    for (auto* check : {check_face_sharing, check_closed_boundary, check_neighbors,
-                        check_trifaces, check_volume})
-      out.push_back(run(check));
+    if (wanted("indices") || !ctx.indices_ok) out.push_back(std::move(indices));
+    if (wanted("orientation")) out.push_back(std::move(orientation));
+    run({{"face_sharing", check_face_sharing},
+         {"closed_boundary", check_closed_boundary},
+         {"neighbors", check_neighbors},
+         {"trifaces", check_trifaces},
+         {"volume", check_volume}});
   } else if (!ctx.indices_ok) {
     out.push_back(std::move(indices));
   }
   const bool plc = ctx.input_is_plc();
   if (plc && req.plc_conformity)
-    for (auto* check : {check_conformity, check_segments, check_face_markers})
-      out.push_back(run(check));
-  if (plc && req.cdt) out.push_back(run(check_constrained_delaunay));
-  if (plc && req.regions)
-    for (auto* check : {check_regions, check_holes}) out.push_back(run(check));
+    run({{"conformity", check_conformity},
+         {"segments", check_segments},
+         {"face_markers", check_face_markers}});
+  if (plc && req.cdt) run({{"constrained_delaunay", check_constrained_delaunay}});
+  if (plc && req.regions) run({{"regions", check_regions}, {"holes", check_holes}});
   if (req.delaunay) {
     if (plc) {
-      out.push_back(not_applicable("delaunay", "the input is a PLC: use the cdt request "
-                                               "(tetcheck --cdt) for constrained Delaunay"));
+      if (wanted("delaunay"))
+        out.push_back(not_applicable("delaunay",
+                                     "the input is a PLC: use the cdt request "
+                                     "(tetcheck --cdt) for constrained Delaunay"));
     } else {
-      for (auto* check : {check_delaunay, check_vertex_set, check_convex_hull, check_cgal_identity})
-        out.push_back(run(check));
+      run({{"delaunay", check_delaunay},
+           {"vertex_set", check_vertex_set},
+           {"convex_hull", check_convex_hull},
+           {"cgal_identity", check_cgal_identity}});
     }
   }
-  if (req.max_radius_edge > 0) out.push_back(run(check_radius_edge));
-  if (req.max_volume > 0) out.push_back(run(check_max_volume));
+  if (req.max_radius_edge > 0) run({{"radius_edge", check_radius_edge}});
+  if (req.max_volume > 0) run({{"max_volume", check_max_volume}});
   if (req.size_bounds) {
-    out.push_back(run(check_tet_volume_bounds));
+    run({{"tet_volume_bounds", check_tet_volume_bounds}});
     if (plc)
-      for (auto* check : {check_region_volume, check_facet_area, check_segment_length})
-        out.push_back(run(check));
+      run({{"region_volume", check_region_volume},
+           {"facet_area", check_facet_area},
+           {"segment_length", check_segment_length}});
   }
   return out;
 }

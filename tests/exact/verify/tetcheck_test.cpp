@@ -119,6 +119,61 @@ TEST(tetcheck, plc_checks_on_tetgen_files_and_medit_mesh) {
   std::filesystem::remove_all(dir);
 }
 
+TEST(tetcheck, tolerance_accepts_tetgens_merge_of_nearly_coplanar_facets) {
+  REQUIRE_TETGEN();
+  // tetgen -p (without -M) merges two nearly coplanar triangles of the bunny (their fourth
+  // corner is 1.5e-5 off the other's plane) and flips the edge between them.
+  std::string dir = temp_dir();
+  std::filesystem::copy_file(std::string(TETMESH_SOURCE_DIR) +
+                                 "/corpora/public/TetGenTests/testingdrafts/stanfordbunny.smesh",
+                             dir + "/bunny.smesh");
+  ASSERT_EQ(std::system(("cd '" + dir + "' && tetgen -pQ bunny.smesh >/dev/null 2>&1").c_str()), 0);
+  const std::string args = "'" + dir + "/bunny.1' --plc '" + dir + "/bunny.smesh'";
+  Outcome exact = tetcheck(args);
+  EXPECT_EQ(exact.status, 1) << exact.out;
+  EXPECT_NE(exact.out.find("FAIL  conformity"), std::string::npos) << exact.out;
+  Outcome tolerant = tetcheck(args + " --tolerance 1e-5");
+  EXPECT_EQ(tolerant.status, 0) << tolerant.out;
+  for (const char* part : {"PASS  conformity", "PASS  segments", "PASS  volume",
+                           "merged_facet_groups=1", "segments_inside_merged_facets=2",
+                           "merged facets: {", "boundary moved at most 1.46e-05"})
+    EXPECT_NE(tolerant.out.find(part), std::string::npos) << part << "\n" << tolerant.out;
+  // Too small a tolerance does not cover the merge.
+  EXPECT_EQ(tetcheck(args + " --tolerance 1e-7").status, 1);
+  EXPECT_EQ(tetcheck("'" + dir + "/bunny.1' --tolerance 1e-5").status, 2);  // needs --plc
+  std::filesystem::remove_all(dir);
+}
+
+TEST(tetcheck, checks_runs_only_the_named_checks) {
+  REQUIRE_TETGEN();
+  std::string dir = temp_dir();
+  std::filesystem::copy_file(std::string(TETMESH_SOURCE_DIR) + "/tests/data/bar2.poly",
+                             dir + "/bar2.poly");
+  ASSERT_EQ(std::system(("cd '" + dir + "' && tetgen -pAQ bar2.poly >/dev/null 2>&1").c_str()), 0);
+  const std::string args = "'" + dir + "/bar2.1' --plc '" + dir + "/bar2.poly'";
+  Outcome some = tetcheck(args + " --checks regions,holes");
+  EXPECT_EQ(some.status, 0) << some.out;
+  EXPECT_NE(some.out.find("PASS  regions regions=2"), std::string::npos) << some.out;
+  EXPECT_NE(some.out.find("PASS  holes"), std::string::npos) << some.out;
+  for (const char* absent : {"orientation", "volume", "conformity", "segments"})
+    EXPECT_EQ(some.out.find(absent), std::string::npos) << absent << "\n" << some.out;
+  // Regions still fail on a wrong attribute without conformity running: first tet, region -20.
+  std::string ele = slurp(dir + "/bar2.1.ele");
+  std::size_t line = ele.find('\n') + 1, end = ele.find('\n', line);
+  std::string first = ele.substr(line, end - line);
+  std::size_t last = first.find_last_not_of(' ');
+  std::size_t start = first.find_last_of(' ', last) + 1;
+  std::string flipped = first.substr(0, start) + (first.substr(start) == "-10" ? "-20" : "-10");
+  std::ofstream(dir + "/bar2.1.ele") << ele.substr(0, line) << flipped << ele.substr(end);
+  Outcome bad = tetcheck(args + " --checks regions");
+  EXPECT_EQ(bad.status, 1) << bad.out;
+  EXPECT_NE(bad.out.find("FAIL  regions"), std::string::npos) << bad.out;
+  EXPECT_EQ(bad.out.find("conformity"), std::string::npos) << bad.out;
+  EXPECT_EQ(tetcheck(args + " --checks regions,nonsense").status, 2);
+  EXPECT_EQ(tetcheck(args + " --checks radius_edge").status, 2);  // needs --quality
+  std::filesystem::remove_all(dir);
+}
+
 TEST(tetcheck, unreadable_input_and_bad_usage_exit_2) {
   std::string dir = temp_dir();
   EXPECT_EQ(tetcheck("'" + dir + "/missing'").status, 2);

@@ -29,6 +29,7 @@
 #pragma once
 
 #include <cstddef>
+#include <string>
 #include <vector>
 
 #include "tetmesh/mesh_data.h"
@@ -47,6 +48,20 @@ struct VerifyRequest {
   bool regions = false;           // regions, holes
   int region_attribute_mode = 0;  // 2 (-AA): every region has a distinct nonzero attribute
   bool size_bounds = false;       // .vol per-tet, region (-a), .var facet area / segment length
+  // Steiner points (mesh vertices at no input point's exact coordinates) on facets and
+  // segments are rounded doubles: they may lie off their facet or segment by at most
+  // steiner_ulps ulps of the largest |coordinate| of the input's bounding box (measured on
+  // Debian tetgen -pM meshes: at most 0.25 ulp; docs/verification.md). Input points stay exact.
+  double steiner_ulps = 8;
+  // tetcheck --tolerance T (> 0): every point, input or Steiner, may lie T * (the input's
+  // bounding-box diagonal) off its facet or segment; facets planar only within that distance
+  // are accepted, and adjacent nearly coplanar facets whose shared edge the mesh dropped
+  // count as merged (TetGen without -M). Areas and volume are then compared within bounds.
+  double tolerance = 0;
+  // Names of the checks to run and report (tetcheck --checks); empty: all that the flags
+  // above select. indices and orientation always run first (the others rely on them) but are
+  // reported only when named.
+  std::vector<std::string> checks;
   double max_radius_edge = 0;  // q: radius-edge ratio bound, compared exactly; <= 0: off
   double max_volume = 0;       // a: tet volume bound, compared exactly; <= 0: off
   std::size_t max_offenders = 10;  // offenders kept per check
