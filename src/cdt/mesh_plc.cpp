@@ -11,6 +11,7 @@
 #include "output/plc_output.h"
 #include "plc/facet_triangles.h"
 #include "plc/intersections.h"
+#include "plc/merge_coplanar.h"
 #include "plc/plc.h"
 #include "tetmesh/error.h"
 
@@ -93,8 +94,9 @@ MeshData mesh_plc(const Options& options, const MeshData& in, const LogSink& log
   const bool talk = !options.quiet && static_cast<bool>(log);
   const Clock::time_point start = Clock::now();
   if (talk) log("Opening the PLC: checking facets and segments...");
-  const plc::Plc plc = plc::build_plc(in, options);
+  plc::Plc plc = plc::build_plc(in, options);
   refuse_intersections(plc);
+  const std::size_t merged = options.no_merge ? 0 : plc::merge_coplanar_facets(plc);
   const double t_plc = seconds_since(start);
 
   if (talk) log("Delaunizing vertices...");
@@ -133,7 +135,9 @@ MeshData mesh_plc(const Options& options, const MeshData& in, const LogSink& log
     if (plc.duplicate_points > 0)
       log("  Duplicate points merged: " + std::to_string(plc.duplicate_points));
     log("  Input facets: " + std::to_string(facets_in));
-    log("  Input segments: " + std::to_string(plc.segments.size()));
+    if (merged > 0)
+      log("  Coplanar facets merged: " + std::to_string(merged) + " (-M keeps them apart)");
+    log("  Segments: " + std::to_string(plc.segments.size()));
     log("  Input holes: " + std::to_string(plc.holes.size() / 3));
     log("  Input regions: " + std::to_string(plc.regions.size() / 5));
     log("");
