@@ -1,6 +1,7 @@
 // tetrahedralize(): validates the request and dispatches to the algorithm the switches select.
 #include "tetmesh/tetrahedralize.h"
 
+#include "cdt/detect_intersections.h"
 #include "cdt/mesh_plc.h"
 #include "delaunay/mesh_point_set.h"
 #include "check/mesh_check.h"
@@ -20,9 +21,8 @@ void refuse_unimplemented(const Options& o) {
   if (o.quality) not_implemented("-q (quality mesh generation)");
   if (o.fixed_volume || o.varying_volume) not_implemented("-a (volume constraints)");
   if (o.region_attributes > 0 && !o.plc) not_implemented("-A without -p (region attributes)");
-  if (o.insert_points) not_implemented("-i (inserting additional points)");
+  if (o.insert_points && !o.plc) not_implemented("-i without -p (inserting additional points)");
   if (o.no_boundary_split > 0) not_implemented("-Y (no boundary Steiner points)");
-  if (o.detect_intersections) not_implemented("-d (facet intersection detection)");
   // -M is what -p does today: no facets are merged. -S caps boundary recovery's Steiner points.
 }
 
@@ -56,6 +56,12 @@ MeshData tetrahedralize(std::string_view switches, const MeshData& in, const Log
 MeshData tetrahedralize(const Options& options, const MeshData& in, const LogSink& log) {
   refuse_unimplemented(options);
   const LogSink sink = options.quiet ? LogSink{} : log;
+  // -d answers with the intersecting triangles and no mesh, so nothing below applies.
+  if (options.detect_intersections) {
+    if (!options.plc)
+      throw Error(ErrorKind::Usage, "-d checks the facets of a PLC: use it with -p (-pd)");
+    return cdt::detect_intersections(options, in, sink);
+  }
   MeshData out = options.plc ? cdt::mesh_plc(options, in, sink)
                              : delaunay::mesh_point_set(options, in, sink);
   if (options.check > 0) run_self_check(options, out, sink);

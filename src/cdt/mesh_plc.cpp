@@ -7,7 +7,9 @@
 #include "cdt/carve_domain.h"
 #include "cdt/cdt_check.h"
 #include "cdt/cdt_mesh.h"
+#include "cdt/insert_extra_points.h"
 #include "cdt/recovery.h"
+#include "cdt/restore_delaunay.h"
 #include "output/plc_output.h"
 #include "plc/facet_triangles.h"
 #include "plc/intersections.h"
@@ -112,7 +114,14 @@ MeshData mesh_plc(const Options& options, const MeshData& in, const LogSink& log
 
   if (talk) log("Removing exterior tetrahedra and holes, assigning regions...");
   phase = Clock::now();
-  const Domain domain = carve_domain(mesh, plc, recovery.subfaces(), options.region_attributes);
+  Domain domain = carve_domain(mesh, plc, recovery.subfaces(), options.region_attributes);
+  ExtraPoints extra;
+  if (options.insert_points && !in.add_points.empty()) {
+    extra = insert_extra_points(mesh, domain, in.add_points);
+    // A cavity left incomplete by a facet in the way leaves a face to flip (restore_delaunay.h).
+    restore_delaunay(mesh, recovery.segment_chains());
+    domain = carve_domain(mesh, plc, recovery.subfaces(), options.region_attributes);
+  }
   const double t_carve = seconds_since(phase);
 
   if (options.check >= 2) {
@@ -147,6 +156,11 @@ MeshData mesh_plc(const Options& options, const MeshData& in, const LogSink& log
     log("  Steiner points on segments: " + std::to_string(s.steiner_on_segments));
     log("  Steiner points on facets: " + std::to_string(s.steiner_on_facets));
     log("  Steiner points in the volume: " + std::to_string(s.steiner_in_volume));
+    if (options.insert_points)
+      log("  Added points (-i): " + std::to_string(extra.inserted) + " inserted, " +
+          std::to_string(extra.outside) + " outside the domain, " +
+          std::to_string(extra.duplicate) + " on a vertex, " + std::to_string(extra.on_facet) +
+          " on a facet (left out)");
     if (options.verbose > 0) {
       log("  Largest Steiner point offset from its segment or facet: " +
           std::to_string(largest_steiner_offset(mesh, plc)));
