@@ -23,7 +23,7 @@ void refuse_unimplemented(const Options& o) {
   if (o.region_attributes > 0 && !o.plc) not_implemented("-A without -p (region attributes)");
   if (o.insert_points && !o.plc) not_implemented("-i without -p (inserting additional points)");
   if (o.no_boundary_split > 0) not_implemented("-Y (no boundary Steiner points)");
-  // -M is what -p does today: no facets are merged. -S caps boundary recovery's Steiner points.
+  // -M keeps coplanar facets apart (plc/merge_coplanar.h); -S caps recovery's Steiner points.
 }
 
 // -C: the core's own exact consistency check (-CC adds local Delaunay; point sets only so far).

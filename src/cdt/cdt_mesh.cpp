@@ -73,31 +73,18 @@ void CdtMesh::set_face_mark(FaceHandle h, int subface) {
 
 std::vector<TetId> CdtMesh::star(VertexId v) const {
   std::vector<TetId> out;
-  const TetId first = vertex_tet_[static_cast<std::size_t>(v)];
-  if (first < 0) return out;
-  const std::uint32_t s = next_stamp();
-  out.push_back(first);
-  stamp_[static_cast<std::size_t>(first)] = s;
-  for (std::size_t i = 0; i < out.size(); ++i) {
-    const TetId t = out[i];
-    const VertexId* c = mesh_->vertices(t);
-    for (int f = 0; f < 4; ++f) {
-      if (c[f] == v) continue;  // the face opposite v does not contain v
-      const TetId n = delaunay::tet_of(mesh_->neighbor(t, f));
-      if (stamp_[static_cast<std::size_t>(n)] == s) continue;
-      stamp_[static_cast<std::size_t>(n)] = s;
-      out.push_back(n);
-    }
-  }
+  search_star(v, [&](TetId t) {
+    out.push_back(t);
+    return false;
+  });
   return out;
 }
 
 bool CdtMesh::find_edge(VertexId u, VertexId v) const {
-  for (TetId t : star(u)) {
+  return search_star(u, [&](TetId t) {
     const VertexId* c = mesh_->vertices(t);
-    if (c[0] == v || c[1] == v || c[2] == v || c[3] == v) return true;
-  }
-  return false;
+    return c[0] == v || c[1] == v || c[2] == v || c[3] == v;
+  });
 }
 
 std::vector<TetId> CdtMesh::star_of_edge(VertexId u, VertexId v) const {
@@ -110,7 +97,8 @@ std::vector<TetId> CdtMesh::star_of_edge(VertexId u, VertexId v) const {
 }
 
 FaceHandle CdtMesh::find_face(VertexId a, VertexId b, VertexId c) const {
-  for (TetId t : star(a)) {
+  FaceHandle found = kNoFace;
+  search_star(a, [&](TetId t) {
     const VertexId* w = mesh_->vertices(t);
     int hits = 0, other = -1;
     for (int k = 0; k < 4; ++k) {
@@ -119,9 +107,10 @@ FaceHandle CdtMesh::find_face(VertexId a, VertexId b, VertexId c) const {
       else
         other = k;
     }
-    if (hits == 3) return delaunay::face_handle(t, other);
-  }
-  return kNoFace;
+    if (hits == 3) found = delaunay::face_handle(t, other);
+    return hits == 3;
+  });
+  return found;
 }
 
 TetId CdtMesh::some_real_tet() const {

@@ -93,6 +93,11 @@ class CdtMesh {
   bool in_conflict(TetId t, const double* p) const;
   void grow_marks();
   std::vector<TetId> star(VertexId v) const;  // the tets around v
+  // Visits the tets around v until visit(t) returns true; returns whether one did. Not
+  // reentrant: visit must not ask the mesh for another star.
+  template <class Visit>
+  bool search_star(VertexId v, Visit visit) const;
+  mutable std::vector<TetId> star_buffer_;
 
   std::vector<double> points_;
   std::size_t num_input_ = 0;
@@ -113,6 +118,30 @@ class CdtMesh {
 template <class Visit>
 void CdtMesh::for_each_tet_around(VertexId v, Visit visit) const {
   for (TetId t : star(v)) visit(t);
+}
+
+template <class Visit>
+bool CdtMesh::search_star(VertexId v, Visit visit) const {
+  const TetId first = vertex_tet_[static_cast<std::size_t>(v)];
+  if (first < 0) return false;
+  const std::uint32_t s = next_stamp();
+  std::vector<TetId>& todo = star_buffer_;
+  todo.clear();
+  todo.push_back(first);
+  stamp_[static_cast<std::size_t>(first)] = s;
+  for (std::size_t i = 0; i < todo.size(); ++i) {
+    const TetId t = todo[i];
+    if (visit(t)) return true;
+    const VertexId* c = mesh_->vertices(t);
+    for (int f = 0; f < 4; ++f) {
+      if (c[f] == v) continue;  // the face opposite v does not contain v
+      const TetId n = delaunay::tet_of(mesh_->neighbor(t, f));
+      if (stamp_[static_cast<std::size_t>(n)] == s) continue;
+      stamp_[static_cast<std::size_t>(n)] = s;
+      todo.push_back(n);
+    }
+  }
+  return false;
 }
 
 }  // namespace tetmesh::cdt
