@@ -13,6 +13,7 @@
 #include "output/plc_output.h"
 #include "plc/facet_triangles.h"
 #include "plc/intersections.h"
+#include "plc/loose_points.h"
 #include "plc/merge_coplanar.h"
 #include "plc/plc.h"
 #include "tetmesh/error.h"
@@ -31,8 +32,7 @@ std::string facet_name(const plc::Plc& plc, int facet) {
 }
 
 // Refuses a self-intersecting PLC up front, naming the first pairs of facets.
-void refuse_intersections(const plc::Plc& plc) {
-  const std::vector<plc::FacetTriangle> tris = plc::facet_triangles(plc);
+void refuse_intersections(const plc::Plc& plc, const std::vector<plc::FacetTriangle>& tris) {
   constexpr std::size_t kShown = 5;
   const std::vector<plc::Intersection> found =
       plc::find_intersections(plc.points.data(), plc.num_vertices(), tris, kShown);
@@ -97,7 +97,9 @@ MeshData mesh_plc(const Options& options, const MeshData& in, const LogSink& log
   const Clock::time_point start = Clock::now();
   if (talk) log("Opening the PLC: checking facets and segments...");
   plc::Plc plc = plc::build_plc(in, options);
-  refuse_intersections(plc);
+  const std::vector<plc::FacetTriangle> facet_triangles = plc::facet_triangles(plc);
+  refuse_intersections(plc, facet_triangles);
+  const std::size_t adopted = plc::adopt_loose_points(plc, facet_triangles);
   const std::size_t merged = options.no_merge ? 0 : plc::merge_coplanar_facets(plc);
   const double t_plc = seconds_since(start);
 
@@ -144,6 +146,8 @@ MeshData mesh_plc(const Options& options, const MeshData& in, const LogSink& log
     if (plc.duplicate_points > 0)
       log("  Duplicate points merged: " + std::to_string(plc.duplicate_points));
     log("  Input facets: " + std::to_string(facets_in));
+    if (adopted > 0)
+      log("  Points inside facets added to them: " + std::to_string(adopted));
     if (merged > 0)
       log("  Coplanar facets merged: " + std::to_string(merged) + " (-M keeps them apart)");
     log("  Segments: " + std::to_string(plc.segments.size()));

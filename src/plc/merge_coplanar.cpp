@@ -243,9 +243,9 @@ std::size_t merge_coplanar_facets(Plc& plc) {
     add_opening_holes(plc, member_facets, merged);
     out.push_back(std::move(merged));
   }
-  if (merged_away == 0) return 0;
+  // Groups come in order of their lowest facet, so with nothing merged the order is unchanged.
   plc.facets = std::move(out);
-  plc.segments = collect_segments(plc.facets);
+  if (merged_away > 0) plc.segments = collect_segments(plc.facets);
   return merged_away;
 }
 

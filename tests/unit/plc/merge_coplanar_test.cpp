@@ -122,3 +122,35 @@ TEST(MergeCoplanar, MergedAndUnmergedMeshesHaveTheSameVolume) {
 
 }  // namespace
 }  // namespace tetmesh::plc
+
+namespace tetmesh::plc {
+namespace {
+
+// Regression: with nothing to merge, the facets must come back unchanged (they were once
+// returned moved-from, i.e. empty, and every such PLC lost its boundary).
+TEST(MergeCoplanar, NothingToMergeKeepsEveryFacet) {
+  std::vector<std::vector<int>> quads = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4},
+                                         {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
+  Options o;
+  Plc p = build_plc(surface(cube_points(), quads), o);
+  EXPECT_EQ(merge_coplanar_facets(p), 0u);
+  ASSERT_EQ(p.facets.size(), 6u);
+  for (std::size_t f = 0; f < 6; ++f) EXPECT_EQ(p.facets[f].polygons[0].size(), 4u);
+  EXPECT_EQ(p.segments.size(), 12u);
+}
+
+// A point listed in the file but in no facet, lying inside the bottom face: it becomes a point
+// of that facet (else the face's triangles could never be mesh faces).
+TEST(LoosePoints, PointInsideAFacetJoinsIt) {
+  std::vector<double> pts = cube_points();
+  pts.insert(pts.end(), {0.3, 0.6, 0.0});
+  std::vector<std::vector<int>> quads = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4},
+                                         {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
+  const MeshData out = tetrahedralize("pQ", surface(pts, quads));
+  EXPECT_NEAR(volume(out), 1.0, 1e-14);
+  EXPECT_EQ(out.num_points(), 9u);
+  EXPECT_EQ(out.num_trifaces(), 14u);  // the bottom face is now 4 triangles around the point
+}
+
+}  // namespace
+}  // namespace tetmesh::plc
