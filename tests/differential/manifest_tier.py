@@ -32,7 +32,8 @@ def manifest_runs(path):
             if cols[3] != "ok":
                 continue
             for run in cols[4].split():
-                switches, _, expect = run.rpartition(":")
+                # Switches never hold a colon; EXPECT may (error:<kind>, differ:<reason>).
+                switches, _, expect = run.partition(":")
                 yield number, cols[0], "" if switches == "-" else switches, expect
 
 

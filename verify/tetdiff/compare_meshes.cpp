@@ -201,19 +201,4 @@ Comparison compare_point_set_meshes(const SideMesh& a, const SideMesh& b, std::s
   return out;
 }
 
-Comparison compare_plc_meshes(const SideMesh& a, const SideMesh& b, std::size_t max_items) {
-  Comparison out;
-  // Both meshes must at least use the same input corners; Steiner points may differ.
-  (void)max_items;
-  out.compared.push_back("tets " + std::to_string(a.mesh->num_tets()) + "/" +
-                         std::to_string(b.mesh->num_tets()));
-  out.compared.push_back("points " + std::to_string(a.mesh->num_points()) + "/" +
-                         std::to_string(b.mesh->num_points()));
-  // Extension point (issue 5, as -p/-q/-r land): exact volume of each region (by attribute),
-  // boundary markers per input facet, Steiner point counts, radius-edge/dihedral statistics.
-  out.skipped.push_back("PLC comparison (region volumes, boundary markers, Steiner counts, "
-                        "quality statistics) not implemented yet");
-  return out;
-}
-
 }  // namespace tetdiff

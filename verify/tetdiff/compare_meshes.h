@@ -35,9 +35,6 @@ struct SideMesh {
 // all output points (-J, -o2), and in general position the tets, .face and .edge sets.
 Comparison compare_point_set_meshes(const SideMesh& a, const SideMesh& b, std::size_t max_items);
 
-// PLCs (-p) and refined meshes (-r, -q): the extension point for region volumes, boundary
-// markers, Steiner point counts and quality statistics. Today it records the tet and point
-// counts and says, in `skipped`, what it does not compare yet.
-Comparison compare_plc_meshes(const SideMesh& a, const SideMesh& b, std::size_t max_items);
+// PLCs (-p): compare_plc.h.
 
 }  // namespace tetdiff

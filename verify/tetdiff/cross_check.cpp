@@ -5,6 +5,7 @@
 
 #include "cli/file_naming.h"
 #include "cli/read_input.h"
+#include "compare_plc.h"
 #include "side_run.h"
 #include "switch_map.h"
 #include "tetmesh/error.h"
@@ -32,6 +33,7 @@ struct Verified {
   std::vector<tetverify::CheckResult> results;
   bool general_position = false;
   bool hull_coplanar = false;
+  long long holes_filled = -1;  // hole points inside tets; -1: the holes check did not run
 };
 
 Verified verify_side(const SideRun& run, const tetmesh::MeshData& input, const tetmesh::Options& o,
@@ -39,6 +41,10 @@ Verified verify_side(const SideRun& run, const tetmesh::MeshData& input, const t
   Verified v;
   tetverify::VerifyRequest req;
   req.delaunay = point_set;
+  // PLCs as tetmesh -C checks them; -CC adds the CDT property (not after -q's flips).
+  req.regions = !point_set;
+  req.region_attribute_mode = o.region_attributes;
+  req.cdt = !point_set && o.check >= 2 && !o.quality;
   if (o.quality) req.max_radius_edge = o.min_ratio;
   if (o.fixed_volume) req.max_volume = o.max_volume;
   req.max_offenders = max_items;
@@ -54,7 +60,14 @@ Verified verify_side(const SideRun& run, const tetmesh::MeshData& input, const t
   v.general_position = identity && identity->applicable;
   const tetverify::CheckResult* hull = tetverify::find_check(v.results, "convex_hull");
   v.hull_coplanar = hull && hull->count("coplanar_edges") > 0;
+  const tetverify::CheckResult* holes = tetverify::find_check(v.results, "holes");
+  if (holes && holes->applicable) v.holes_filled = holes->count("holes_with_tets");
   return v;
+}
+
+bool indices_ok(const Verified& v) {
+  const tetverify::CheckResult* r = tetverify::find_check(v.results, "indices");
+  return !r || r->passed;
 }
 
 SideSummary summarize(const SideRun& run, bool is_tetmesh) {
@@ -112,6 +125,7 @@ Row cross_check(const std::string& input, const std::string& switches, const Cro
     row.input_error = e.what();
     return row;
   }
+  row.input_points = static_cast<long long>(in.num_points());
   const bool point_set = !options.plc && !options.refine;
 
   SideRun ours = run_side("tetmesh", c.tetmesh_program, mapped.tetmesh, input, c.scratch + "/tetmesh",
@@ -132,8 +146,23 @@ Row cross_check(const std::string& input, const std::string& switches, const Cro
       general = row.tetmesh.verified ? vo.general_position : vr.general_position;
     SideMesh a{"tetmesh", &ours.mesh, general, vo.hull_coplanar || vr.hull_coplanar};
     SideMesh b{"tetgen", &ref.mesh, general, vo.hull_coplanar || vr.hull_coplanar};
-    row.comparison = point_set ? compare_point_set_meshes(a, b, c.max_items)
-                               : compare_plc_meshes(a, b, c.max_items);
+    if (point_set) {
+      row.comparison = compare_point_set_meshes(a, b, c.max_items);
+    } else {
+      // Indices must be valid to measure; a side failing them is blamed by its verifier.
+      const bool measurable = indices_ok(vo) && indices_ok(vr);
+      if (measurable) {
+        PlcMeasures mo = measure_plc_mesh(ours.mesh, in, !options.all_faces);
+        PlcMeasures mr = measure_plc_mesh(ref.mesh, in, !options.all_faces);
+        mo.holes_filled = vo.holes_filled;
+        mr.holes_filled = vr.holes_filled;
+        row.tetmesh.steiner_points = mo.steiner_points;
+        row.tetgen.steiner_points = mr.steiner_points;
+        row.comparison = compare_plc_meshes(a, mo, b, mr, c.max_items);
+      } else {
+        row.comparison.skipped.push_back("PLC measures: a side's mesh has invalid indices");
+      }
+    }
   }
 
   if (!ours.have_mesh)

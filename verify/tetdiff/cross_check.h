@@ -28,6 +28,7 @@ struct SideSummary {
   double seconds = 0;
   long peak_kib = 0;
   long long points = -1, tets = -1;   // -1: no mesh
+  long long steiner_points = -1;      // PLCs: used vertices beyond the input points; -1: none
   bool ran_ok = false;                // exit 0 and outputs read
   bool verified = false;              // every applicable tetverify check passed
   std::vector<std::string> problems;  // failure lines: error message, failed checks + offenders
@@ -36,6 +37,7 @@ struct SideSummary {
 
 struct Row {
   std::string input, switches;
+  long long input_points = -1;     // points of the input as tetmesh reads it
   Status status = Status::Agree;
   SideSummary tetmesh, tetgen;
   Comparison comparison;

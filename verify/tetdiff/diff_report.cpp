@@ -46,6 +46,7 @@ std::string json_side(const SideSummary& s) {
   o << "{\"process\": " << json_string(s.process) << ", \"exit\": " << s.exit_code
     << ", \"seconds\": " << s.seconds << ", \"peak_kib\": " << s.peak_kib
     << ", \"points\": " << s.points << ", \"tets\": " << s.tets
+    << ", \"steiner_points\": " << s.steiner_points
     << ", \"verified\": " << (s.verified ? "true" : "false")
     << ", \"failed_checks\": " << json_list(s.failed_checks)
     << ", \"problems\": " << json_list(s.problems) << "}";
@@ -56,8 +57,10 @@ std::string json_side(const SideSummary& s) {
 
 void print_row(std::ostream& out, const Row& row, bool verbose) {
   out << to_string(row.status) << "  " << row.input << "  " << row.switches << "  tets "
-      << count_pair(row.tetmesh.tets, row.tetgen.tets) << "  " << side_cell(row.tetmesh) << "  "
-      << side_cell(row.tetgen) << '\n';
+      << count_pair(row.tetmesh.tets, row.tetgen.tets);
+  if (row.tetmesh.steiner_points >= 0 || row.tetgen.steiner_points >= 0)
+    out << "  steiner " << count_pair(row.tetmesh.steiner_points, row.tetgen.steiner_points);
+  out << "  " << side_cell(row.tetmesh) << "  " << side_cell(row.tetgen) << '\n';
   if (!row.input_error.empty()) out << "    input cannot be read: " << row.input_error << '\n';
   for (const SideSummary* s : {&row.tetmesh, &row.tetgen}) {
     if (s->problems.empty()) continue;
@@ -104,7 +107,8 @@ void print_json(std::ostream& out, const std::vector<Row>& rows) {
     const Row& r = rows[i];
     ++counts[to_string(r.status)];
     out << (i ? ",\n  " : "\n  ") << "{\"input\": " << json_string(r.input)
-        << ", \"switches\": " << json_string(r.switches) << ", \"status\": "
+        << ", \"switches\": " << json_string(r.switches)
+        << ", \"input_points\": " << r.input_points << ", \"status\": "
         << json_string(to_string(r.status)) << ", \"input_error\": " << json_string(r.input_error)
         << ", \"tetmesh\": " << json_side(r.tetmesh)
         << ", \"tetgen\": " << json_side(r.tetgen) << ", \"differences\": [";

@@ -68,7 +68,7 @@ std::size_t number_length(const std::string& s, std::size_t i) {
 
 MappedSwitches map_switches(const std::string& given) {
   std::string ours = !given.empty() && given[0] == '-' ? given.substr(1) : given;
-  tetmesh::parse_switches(ours);  // throws Error{Usage} with tetmesh's own message
+  const tetmesh::Options o = tetmesh::parse_switches(ours);  // Error{Usage}: tetmesh's message
   MappedSwitches m;
   bool quiet = false;
   auto note = [&m](const std::string& n) {  // once per letter: "-CC" notes -C once
@@ -99,6 +99,12 @@ MappedSwitches map_switches(const std::string& given) {
         throw tetmesh::Error(tetmesh::ErrorKind::Usage,
                              "tetdiff cannot compare runs with -" + token + ": " + r->why);
     }
+  }
+  // -pM: without M tetgen 1.5 merges nearly coplanar facets and close vertices, so its
+  // boundary leaves the input surface and neither volumes nor markers could be compared.
+  if (o.plc && !o.no_merge) {
+    m.tetgen += 'M';
+    note("-M added for tetgen: keeps its boundary on the input surface (no facet merging)");
   }
   if (!quiet) {
     m.tetmesh += 'Q';

@@ -1,0 +1,20 @@
+// Compares two meshes of the same PLC (-p) by the domain they fill, not by their tets: total
+// and per-region volume (exact when neither side added Steiner points, else to kRelative), the
+// number of regions, empty holes, and the boundary markers with the area each one covers.
+#pragma once
+
+#include <cstddef>
+
+#include "compare_meshes.h"
+#include "plc_measures.h"
+
+namespace tetdiff {
+
+// Volumes and areas of Steiner meshes are sums of rounded values: agreement to this relative
+// difference. Observed differences on the corpus are about 1e-15 (docs/cross-check.md).
+constexpr double kRelative = 1e-12;
+
+Comparison compare_plc_meshes(const SideMesh& a, const PlcMeasures& ma, const SideMesh& b,
+                              const PlcMeasures& mb, std::size_t max_items);
+
+}  // namespace tetdiff
