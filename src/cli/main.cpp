@@ -11,6 +11,7 @@
 #include "cli/help_text.h"
 #include "cli/read_input.h"
 #include "cli/verify_output.h"
+#include "cli/write_intersections.h"
 #include "cli/write_output.h"
 #include "tetmesh/error.h"
 #include "tetmesh/options.h"
@@ -56,6 +57,12 @@ int run(int argc, char** argv) {
   LogSink log;
   if (!options.quiet) log = [](std::string_view line) { std::cout << line << '\n'; };
   MeshData out = tetrahedralize(options, in, log);
+  std::string command_line = "-" + switches + " " + inputs[0];
+  if (switches.empty()) command_line = inputs[0];
+  if (options.detect_intersections) {
+    cli::write_intersections(files, options, out, command_line, say);
+    return 0;
+  }
   if (options.check > 0) {
     std::ostringstream report;
     const bool passed = cli::verify_output(options, in, out, report);
@@ -68,8 +75,6 @@ int run(int argc, char** argv) {
 
   auto outputs = cli::planned_outputs(files, options, out);
   cli::check_no_overwrite(files, outputs);
-  std::string command_line = "-" + switches + " " + inputs[0];
-  if (switches.empty()) command_line = inputs[0];
   cli::write_outputs(outputs, options, out, command_line, say);
 
   const double seconds =
