@@ -53,15 +53,9 @@ bool inside_diametral_sphere(const double* a, const double* b, const double* p) 
 
 }  // namespace
 
-void Recovery::triangulate_facet(int facet) {
+plc::Graph2d Recovery::facet_graph(int facet, const std::vector<VertexId>& verts) const {
   const std::size_t f = static_cast<std::size_t>(facet);
   const plc::PlcFacet& pf = plc_.facets[f];
-  std::vector<VertexId> verts = facet_points_[f];
-  for (int s : facet_segments_[f])
-    for (VertexId v : chains_[static_cast<std::size_t>(s)]) verts.push_back(v);
-  std::sort(verts.begin(), verts.end());
-  verts.erase(std::unique(verts.begin(), verts.end()), verts.end());
-
   plc::Graph2d graph;
   for (VertexId v : verts) {
     const plc::Point2 q = plc::drop_axis(mesh_.point(v), pf.drop_axis);
@@ -83,7 +77,32 @@ void Recovery::triangulate_facet(int facet) {
     graph.holes.push_back(q[0]);
     graph.holes.push_back(q[1]);
   }
-  const std::vector<int> tris = plc::triangulate_2d(graph);
+  return graph;
+}
+
+void Recovery::triangulate_facet(int facet) {
+  const std::size_t f = static_cast<std::size_t>(facet);
+  const plc::PlcFacet& pf = plc_.facets[f];
+  std::vector<VertexId> verts = facet_points_[f];
+  for (int s : facet_segments_[f])
+    for (VertexId v : chains_[static_cast<std::size_t>(s)]) verts.push_back(v);
+  std::sort(verts.begin(), verts.end());
+  verts.erase(std::unique(verts.begin(), verts.end()), verts.end());
+
+  std::vector<int> tris;
+  if (verts.size() == 3 && facet_segments_[f].size() == 3 && pf.holes.empty()) {
+    // A triangle with no Steiner point yet is its own triangulation (most facets of surface
+    // files): counterclockwise in the projection, as triangulate_2d returns them.
+    const plc::Point2 p0 = plc::drop_axis(mesh_.point(verts[0]), pf.drop_axis);
+    const plc::Point2 p1 = plc::drop_axis(mesh_.point(verts[1]), pf.drop_axis);
+    const plc::Point2 p2 = plc::drop_axis(mesh_.point(verts[2]), pf.drop_axis);
+    if (predicates::orient2d(p0.data(), p1.data(), p2.data()) > 0)
+      tris = {0, 1, 2};
+    else
+      tris = {0, 2, 1};
+  } else {
+    tris = plc::triangulate_2d(facet_graph(facet, verts));
+  }
 
   // Keep the ids (and marks) of subfaces that survive; retire the others.
   std::map<Triple, int> old;
@@ -260,6 +279,8 @@ void Recovery::run() {
     }
   }
   stats_.shrunk_cavities = mesh_.insertions_shrunk();
+  // Without a shrunk cavity every insertion was exact Bowyer-Watson: the mesh is Delaunay.
+  if (stats_.shrunk_cavities == 0) return;
   const FlipStats flips = restore_delaunay(mesh_, chains_);
   stats_.flips23 = flips.flips23;
   stats_.flips32 = flips.flips32;

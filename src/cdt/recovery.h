@@ -24,6 +24,7 @@
 
 #include "cdt/cdt_mesh.h"
 #include "plc/plc.h"
+#include "plc/triangulate_2d.h"
 
 namespace tetmesh::cdt {
 
@@ -60,6 +61,8 @@ class Recovery {
   void split_subsegment(int segment, std::size_t index);
   // facet_recovery.cpp
   void triangulate_facet(int facet);
+  // The facet's vertices (sorted) projected, its subsegments and its hole points, in 2D.
+  plc::Graph2d facet_graph(int facet, const std::vector<VertexId>& verts) const;
   bool recover_facets();  // true when it inserted anything
   bool refine_missing_subface(int facet, int subface);
   // facet_flips.cpp: a 2D flip of the missing subface with a neighbour that the mesh has.
