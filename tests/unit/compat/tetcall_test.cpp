@@ -54,17 +54,53 @@ TEST_F(InScratchDir, TetcallSavesItsInputPlc) {
   EXPECT_EQ(plc.facetlist[2].polygonlist[0].vertexlist[1], 5);  // 1-based, as written
 }
 
-// -p has not landed: the call must refuse clearly rather than return an empty mesh. When the
-// CDT lands this test becomes the real tetcall check (volume 48, quality bound 1.414).
-TEST_F(InScratchDir, TetcallMeshingRefusesUntilPlcLands) {
+// tetcall asks for "pq1.414a0.1": -p has landed but -q (refinement) has not, so the call must
+// refuse clearly rather than return a mesh that ignores the quality bound.
+TEST_F(InScratchDir, TetcallMeshingRefusesUntilRefinementLands) {
   try {
     tetcall_main();
-    FAIL() << "tetrahedralize(\"pq1.414a0.1\") returned without -p support";
+    FAIL() << "tetrahedralize(\"pq1.414a0.1\") returned without -q support";
   } catch (const tetmesh::Error& e) {
     EXPECT_EQ(e.kind(), tetmesh::ErrorKind::NotImplemented);
-    EXPECT_NE(std::string(e.what()).find("-p"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("-q"), std::string::npos) << e.what();
   }
   EXPECT_FALSE(fs::exists("barout.ele"));
+}
+
+// The PLC tetcall builds, meshed with -p through the tetgenio layer: the bar's volume 2x2x12
+// and its two marked end facets come back.
+TEST_F(InScratchDir, TetgenioPlcMeshesWithP) {
+  try {
+    tetcall_main();
+  } catch (const tetmesh::Error&) {
+  }
+  tetgenio in, out;
+  ASSERT_TRUE(in.load_poly("barin"));
+  tetrahedralize(const_cast<char*>("pQ"), &in, &out);
+  ASSERT_GT(out.numberoftetrahedra, 0);
+  double volume = 0;
+  const int base = out.firstnumber;
+  for (int t = 0; t < out.numberoftetrahedra; ++t) {
+    const REAL* p[4];
+    for (int k = 0; k < 4; ++k) p[k] = &out.pointlist[3 * (out.tetrahedronlist[4 * t + k] - base)];
+    REAL u[3], v[3], w[3];
+    for (int k = 0; k < 3; ++k) {
+      u[k] = p[1][k] - p[0][k];
+      v[k] = p[2][k] - p[0][k];
+      w[k] = p[3][k] - p[0][k];
+    }
+    volume += (u[0] * (v[1] * w[2] - v[2] * w[1]) - u[1] * (v[0] * w[2] - v[2] * w[0]) +
+               u[2] * (v[0] * w[1] - v[1] * w[0])) / 6;
+  }
+  EXPECT_NEAR(volume, 48.0, 1e-12);
+  ASSERT_NE(out.trifacemarkerlist, nullptr);
+  int minus_one = 0, minus_two = 0;
+  for (int f = 0; f < out.numberoftrifaces; ++f) {
+    minus_one += out.trifacemarkerlist[f] == -1;
+    minus_two += out.trifacemarkerlist[f] == -2;
+  }
+  EXPECT_EQ(minus_one, 2);  // the square end at z = 0, two triangles
+  EXPECT_EQ(minus_two, 2);
 }
 
 TEST(TetgenioConvert, RoundTripKeepsEveryField) {
