@@ -1,5 +1,6 @@
 #include "cdt/mesh_plc.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <string>
@@ -31,20 +32,31 @@ std::string facet_name(const plc::Plc& plc, int facet) {
   return std::to_string(plc.facets[static_cast<std::size_t>(facet)].input_facet + plc.first_number);
 }
 
-// Refuses a self-intersecting PLC up front, naming the first pairs of facets.
+// Refuses a self-intersecting PLC up front, naming the first pairs of facets (each pair once;
+// "touch" only when no triangle pair of the two facets crosses or overlaps).
 void refuse_intersections(const plc::Plc& plc, const std::vector<plc::FacetTriangle>& tris) {
-  constexpr std::size_t kShown = 5;
+  constexpr std::size_t kShown = 5, kLooked = 256;
   const std::vector<plc::Intersection> found =
-      plc::find_intersections(plc.points.data(), plc.num_vertices(), tris, kShown);
+      plc::find_intersections(plc.points.data(), plc.num_vertices(), tris, kLooked);
   if (found.empty()) return;
-  std::string message = "the PLC intersects itself:";
-  for (std::size_t i = 0; i < found.size(); ++i) {
-    const int fa = tris[static_cast<std::size_t>(found[i].triangle_a)].facet;
-    const int fb = tris[static_cast<std::size_t>(found[i].triangle_b)].facet;
-    message += (i ? "; " : " ") + std::string("facets ") + facet_name(plc, fa) + " and " +
-               facet_name(plc, fb) + " " + found[i].what;
+  std::vector<std::pair<std::pair<int, int>, std::string>> pairs;
+  for (const plc::Intersection& x : found) {
+    int fa = tris[static_cast<std::size_t>(x.triangle_a)].facet;
+    int fb = tris[static_cast<std::size_t>(x.triangle_b)].facet;
+    if (fa > fb) std::swap(fa, fb);
+    auto it = std::find_if(pairs.begin(), pairs.end(),
+                           [&](const auto& p) { return p.first == std::make_pair(fa, fb); });
+    if (it == pairs.end()) {
+      if (pairs.size() < kShown + 1) pairs.push_back({{fa, fb}, x.what});
+    } else if (it->second == "touch") {
+      it->second = x.what;
+    }
   }
-  if (found.size() == kShown) message += "; ...";
+  std::string message = "the PLC intersects itself:";
+  for (std::size_t i = 0; i < pairs.size() && i < kShown; ++i)
+    message += (i ? "; " : " ") + std::string("facets ") + facet_name(plc, pairs[i].first.first) +
+               " and " + facet_name(plc, pairs[i].first.second) + " " + pairs[i].second;
+  if (pairs.size() > kShown || found.size() == kLooked) message += "; ...";
   throw Error(ErrorKind::Infeasible, message + " (-d lists every pair)");
 }
 
