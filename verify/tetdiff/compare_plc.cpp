@@ -42,23 +42,26 @@ void compare_regions(const SideMesh& a, const PlcMeasures& ma, const SideMesh& b
                      const PlcMeasures& mb, bool exact, std::size_t max_items, Comparison& out) {
   const auto& ga = ma.volumes.groups;
   const auto& gb = mb.volumes.groups;
-  DifferenceBuilder diff{{"region volumes"}, max_items};
+  DifferenceBuilder diff{{"region volumes", 0, 0, {}}, max_items};
   if (ga.empty() != gb.empty()) {
     const std::string& with = ga.empty() ? b.name : a.name;
     diff.add(
         with + "'s tets carry region attributes, " + (ga.empty() ? a.name : b.name) + "'s do not",
         !ga.empty(), !gb.empty());
   }
-  std::map<double, std::pair<const GroupVolume*, const GroupVolume*>> by_key;
-  for (const GroupVolume& g : ga) by_key[g.key].first = &g;
-  for (const GroupVolume& g : gb) by_key[g.key].second = &g;
+  // The pool (regions without a region point) sorts after every attribute.
+  using Key = std::pair<bool, double>;
+  std::map<Key, std::pair<const GroupVolume*, const GroupVolume*>> by_key;
+  for (const GroupVolume& g : ga) by_key[{g.pooled, g.key}].first = &g;
+  for (const GroupVolume& g : gb) by_key[{g.pooled, g.key}].second = &g;
   auto describe = [](const GroupVolume* g, const std::string& side) {
     return num(g->volume) + " (" + side + ", " + std::to_string(g->tets) + " tets)";
   };
   for (const auto& [key, sides] : by_key) {
     const auto [x, y] = sides;
     if (x && y && same_volume(*x, *y, exact)) continue;
-    std::string item = "region attribute " + num(key) + ": volume ";
+    std::string item = (key.first ? std::string("regions without a region point")
+                                  : "region attribute " + num(key.second)) + ": volume ";
     if (x && y)
       item += describe(x, a.name) + " vs " + describe(y, b.name);
     else
@@ -79,7 +82,7 @@ void compare_markers(const SideMesh& a, const PlcMeasures& ma, const SideMesh& b
     out.skipped.push_back("boundary markers: a .face without markers (-B, -F or -f)");
     return;
   }
-  DifferenceBuilder diff{{"boundary markers"}, max_items};
+  DifferenceBuilder diff{{"boundary markers", 0, 0, {}}, max_items};
   std::map<int, std::pair<const long double*, const long double*>> by_marker;
   for (const auto& [marker, area] : ma.marker_area) by_marker[marker].first = &area;
   for (const auto& [marker, area] : mb.marker_area) by_marker[marker].second = &area;

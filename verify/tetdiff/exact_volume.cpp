@@ -6,6 +6,7 @@
 #include <CGAL/Gmpq.h>
 #include <CGAL/Mpzf.h>
 
+#include <algorithm>
 #include <map>
 #include <sstream>
 
@@ -41,22 +42,32 @@ GroupVolume group(double key, long long tets, const Exact& six) {
 
 }  // namespace
 
-Volumes exact_volumes(const tetmesh::MeshData& m) {
-  Exact total(0.0);
+Volumes exact_volumes(const tetmesh::MeshData& m, const std::vector<double>& named) {
+  Exact total(0.0), pool(0.0);
+  long long pooled = 0;
   std::map<double, std::pair<long long, Exact>> by_key;
   const bool grouped = m.num_tet_attributes > 0 && m.tet_attributes.size() >= m.num_tets();
   for (std::size_t t = 0; t < m.num_tets(); ++t) {
     const Exact six = six_volume(m, &m.tets[t * m.corners_per_tet]);
     total += six;
     if (!grouped) continue;
-    auto& [count, sum] =
-        by_key.try_emplace(m.tet_attributes[t * m.num_tet_attributes], 0, Exact(0.0)).first->second;
+    const double key = m.tet_attributes[t * m.num_tet_attributes];
+    if (std::find(named.begin(), named.end(), key) == named.end()) {
+      ++pooled;
+      pool += six;
+      continue;
+    }
+    auto& [count, sum] = by_key.try_emplace(key, 0, Exact(0.0)).first->second;
     ++count;
     sum += six;
   }
   Volumes v;
   v.total = group(0, static_cast<long long>(m.num_tets()), total);
   for (const auto& [key, entry] : by_key) v.groups.push_back(group(key, entry.first, entry.second));
+  if (pooled > 0) {
+    v.groups.push_back(group(0, pooled, pool));
+    v.groups.back().pooled = true;
+  }
   return v;
 }
 

@@ -86,7 +86,9 @@ long double triangle_area(const tetmesh::MeshData& m, const int* f) {
 PlcMeasures measure_plc_mesh(const tetmesh::MeshData& mesh, const tetmesh::MeshData& input,
                              bool subfaces) {
   PlcMeasures r;
-  r.volumes = exact_volumes(mesh);
+  std::vector<double> named;
+  for (std::size_t k = 0; k < input.num_regions(); ++k) named.push_back(input.regions[5 * k + 3]);
+  r.volumes = exact_volumes(mesh, named);
   r.steiner_points = count_steiner_points(mesh, input);
   if (!subfaces) return r;
   if (mesh.num_trifaces() > 0) r.regions = count_regions(mesh);
