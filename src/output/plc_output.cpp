@@ -1,6 +1,9 @@
 #include "output/plc_output.h"
 
+#include <algorithm>
 #include <cstddef>
+#include <set>
+#include <utility>
 
 #include "output/edges.h"
 #include "output/faces.h"
@@ -127,7 +130,19 @@ MeshData build_plc_output(const Options& options, const MeshData& in, const plc:
   std::vector<int> edge_markers;
   if (options.edges || options.order == 2) {
     edge_table = collect_edges(out.tets, out.num_points());
-    edge_markers = boundary_edge_markers(edge_table, neighbors);
+    // As tetgen -pe: 1 on the subsegments (the PLC's segments as chains of edges), else 0.
+    std::set<std::pair<int, int>> subsegments;
+    for (const auto& chain : recovery.segment_chains())
+      for (std::size_t i = 0; i + 1 < chain.size(); ++i) {
+        const int a = new_id[static_cast<std::size_t>(chain[i])];
+        const int b = new_id[static_cast<std::size_t>(chain[i + 1])];
+        if (a >= 0 && b >= 0) subsegments.insert({std::min(a, b), std::max(a, b)});
+      }
+    edge_markers.assign(edge_table.num_edges(), 0);
+    for (std::size_t e = 0; e < edge_table.num_edges(); ++e) {
+      const int a = edge_table.edges[2 * e], b = edge_table.edges[2 * e + 1];
+      edge_markers[e] = subsegments.count({std::min(a, b), std::max(a, b)}) ? 1 : 0;
+    }
   }
   if (options.edges) {
     out.edges = edge_table.edges;

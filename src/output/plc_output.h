@@ -17,7 +17,8 @@ namespace tetmesh::output {
 // Tets: the kept tets (positive), with the region attribute under -A/-AA. Faces: every marked
 // face (domain boundary and internal facets) once, with its facet's marker — or 1 when the
 // input has no facet markers and the face bounds the domain; -f adds the other faces with
-// marker 0. Neighbours -1 across the domain boundary. -e edges, -o2 nodes as for point sets.
+// marker 0. Neighbours -1 across the domain boundary. -e: every edge, marker 1 on the PLC's
+// segments (as tetgen -pe writes them), else 0; -o2 nodes as for point sets.
 MeshData build_plc_output(const Options& options, const MeshData& in, const plc::Plc& plc,
                           const cdt::CdtMesh& mesh, const cdt::Recovery& recovery,
                           const cdt::Domain& domain);
