@@ -81,10 +81,13 @@ TEST(CorporaManifest, EveryEntryReadsAndRunsAsStated) {
     std::stringstream runs(e.runs);
     std::string run;
     while (runs >> run) {
-      const auto colon = run.rfind(':');
+      // Switches hold no colon; EXPECT may (error:<kind>, differ:<reason>).
+      const auto colon = run.find(':');
       ASSERT_NE(colon, std::string::npos) << run;
       std::string switches = run.substr(0, colon);
-      const std::string expect = run.substr(colon + 1);
+      std::string expect = run.substr(colon + 1);
+      // differ: tetgen disagrees (tetdiff's tier); tetmesh itself must mesh the input.
+      if (expect.rfind("differ:", 0) == 0) expect = "ok";
       if (switches == "-") switches.clear();
       tetmesh::MeshData out;
       std::string got = outcome_of([&] { out = tetmesh::tetrahedralize(switches + "QC", in); });
