@@ -22,6 +22,7 @@ CdtMesh::CdtMesh(std::vector<double> points) : points_(std::move(points)) {
   mesh_ = std::make_unique<delaunay::TetMesh>(std::move(dt.mesh));
   mesh_->rebind_points(points_.data(), num_input_);
   vertex_tet_.assign(num_input_, -1);
+  touched_.assign(num_input_, 0);
   for (std::size_t t = 0; t < mesh_->num_slots(); ++t) {
     const TetId id = static_cast<TetId>(t);
     if (mesh_->is_dead(id)) continue;
@@ -54,6 +55,7 @@ VertexId CdtMesh::add_point(const double xyz[3], PointKind kind, int owner) {
   kind_.push_back(kind);
   owner_.push_back(owner);
   vertex_tet_.push_back(-1);
+  touched_.push_back(0);
   mesh_->rebind_points(points_.data(), num_points());
   return static_cast<VertexId>(num_points() - 1);
 }
@@ -63,7 +65,15 @@ void CdtMesh::drop_last_point() {
   kind_.pop_back();
   owner_.pop_back();
   vertex_tet_.pop_back();
+  touched_.pop_back();
   mesh_->rebind_points(points_.data(), num_points());
+}
+
+void CdtMesh::touch_corners(TetId t) {
+  for (int c = 0; c < 4; ++c) {
+    const VertexId w = mesh_->vertices(t)[c];
+    if (w >= 0) touched_[static_cast<std::size_t>(w)] = epoch_;
+  }
 }
 
 void CdtMesh::set_face_mark(FaceHandle h, int subface) {

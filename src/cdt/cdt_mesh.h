@@ -74,6 +74,12 @@ class CdtMesh {
   // Marks (or with kNoSubface unmarks) the face h on both of its tets.
   void set_face_mark(FaceHandle h, int subface);
 
+  // Insertions and flips so far, and the last one whose changed tets had v as a corner. A mesh
+  // edge or face can only have disappeared since epoch E if all its vertices were touched
+  // after E: recovery uses that to skip re-checking what nothing has come near.
+  std::int64_t epoch() const { return epoch_; }
+  std::int64_t touched(VertexId v) const { return touched_[static_cast<std::size_t>(v)]; }
+
   TetId tet_of_vertex(VertexId v) const { return vertex_tet_[static_cast<std::size_t>(v)]; }
   // True when u-v is an edge of the mesh.
   bool find_edge(VertexId u, VertexId v) const;
@@ -112,6 +118,9 @@ class CdtMesh {
   std::uint32_t rng_ = 2463534242u;
   TetId last_ = -1;
   std::size_t shrunk_ = 0;
+  std::int64_t epoch_ = 0;
+  std::vector<std::int64_t> touched_;
+  void touch_corners(TetId t);
   std::uint32_t next_stamp() const;
 };
 

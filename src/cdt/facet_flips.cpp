@@ -66,6 +66,8 @@ bool Recovery::flip_to_mesh(int facet, int id) {
       subfaces_.push_back({{b, c, d}, facet});
       subface_marked_.push_back(0);
       subface_marked_.push_back(0);
+      subface_seen_.push_back(-1);
+      subface_seen_.push_back(-1);
       std::vector<int>& list = facet_subfaces_[f];
       for (int& x : list) {
         if (x == id) x = first;

@@ -122,6 +122,7 @@ void Recovery::triangulate_facet(int facet) {
     now.push_back(static_cast<int>(subfaces_.size()));
     subfaces_.push_back(sf);
     subface_marked_.push_back(0);
+    subface_seen_.push_back(-1);
   }
   for (const auto& entry : old) {
     const int id = entry.second;
@@ -212,18 +213,33 @@ bool Recovery::refine_missing_subface(int facet, int id) {
                   ": no Steiner point in its missing subface can be inserted");
 }
 
+bool Recovery::subface_present(int id, FaceHandle& h) {
+  const Subface& sf = subfaces_[static_cast<std::size_t>(id)];
+  std::int64_t& seen = subface_seen_[static_cast<std::size_t>(id)];
+  const std::int64_t last =
+      std::min({mesh_.touched(sf.v[0]), mesh_.touched(sf.v[1]), mesh_.touched(sf.v[2])});
+  if (seen >= 0 && last <= seen) return true;
+  h = mesh_.find_face(sf.v[0], sf.v[1], sf.v[2]);
+  if (h == delaunay::kNoFace) return false;
+  seen = mesh_.epoch();
+  return true;
+}
+
 // Marks the facet's subfaces that are mesh faces; returns whether all are.
 bool Recovery::mark_present_subfaces(int facet, int& missing) {
   missing = -1;
   for (int id : facet_subfaces_[static_cast<std::size_t>(facet)]) {
     if (subface_marked_[static_cast<std::size_t>(id)]) continue;
-    const Subface& sf = subfaces_[static_cast<std::size_t>(id)];
-    const FaceHandle h = mesh_.find_face(sf.v[0], sf.v[1], sf.v[2]);
-    if (h == delaunay::kNoFace) {
+    FaceHandle h = delaunay::kNoFace;
+    if (!subface_present(id, h)) {
       if (missing < 0) missing = id;
       continue;
     }
     if (!protect_) continue;  // conforming mode: marks come at the end (run())
+    if (h == delaunay::kNoFace) {
+      const Subface& sf = subfaces_[static_cast<std::size_t>(id)];
+      h = mesh_.find_face(sf.v[0], sf.v[1], sf.v[2]);
+    }
     // A face already marked by another facet's identical subface stays with it.
     if (mesh_.face_mark(h) == kNoSubface) mesh_.set_face_mark(h, id);
     subface_marked_[static_cast<std::size_t>(id)] = 1;
@@ -241,7 +257,7 @@ bool Recovery::recover_facets() {
       for (int s : facet_segments_[f]) {
         auto& chain = chains_[static_cast<std::size_t>(s)];
         for (std::size_t i = 0; i + 1 < chain.size();) {
-          if (mesh_.find_edge(chain[i], chain[i + 1])) {
+          if (subsegment_present(s, i)) {
             ++i;
           } else {
             split_subsegment(s, i);

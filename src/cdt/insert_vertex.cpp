@@ -173,6 +173,9 @@ InsertStatus CdtMesh::insert_vertex(VertexId v, TetId hint) {
     nt.mark = mark_[static_cast<std::size_t>(h)];
     fresh.push_back(nt);
   }
+  ++epoch_;
+  for (TetId t : cavity) touch_corners(t);
+  touched_[static_cast<std::size_t>(v)] = epoch_;
   for (TetId t : cavity) m.kill_tet(t);
   std::vector<TetId> ids(fresh.size());
   for (std::size_t i = 0; i < fresh.size(); ++i) ids[i] = m.new_tet();

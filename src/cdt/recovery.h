@@ -68,6 +68,9 @@ class Recovery {
   // facet_flips.cpp: a 2D flip of the missing subface with a neighbour that the mesh has.
   bool flip_to_mesh(int facet, int subface);
   bool mark_present_subfaces(int facet, int& missing);
+  // find_edge / find_face, skipped when nothing touched the item since it was last found.
+  bool subsegment_present(int segment, std::size_t index);
+  bool subface_present(int id, FaceHandle& h);
   void unmark_subface(int id);
   // Unmarks the facet's subfaces that p's insertion will replace: those whose circumcircle
   // holds p (in the facet's projection) and, for a split of subsegment a-b, those on a-b.
@@ -79,6 +82,9 @@ class Recovery {
   std::size_t budget_;
   std::size_t steiner_ = 0;
   std::vector<std::vector<VertexId>> chains_;
+  // Epoch (cdt_mesh.h) at which each subsegment / subface was last seen in the mesh; -1: never.
+  std::vector<std::vector<std::int64_t>> chain_seen_;
+  std::vector<std::int64_t> subface_seen_;
   std::vector<std::vector<int>> facet_segments_;     // segments of each facet
   std::vector<std::vector<VertexId>> facet_points_;  // isolated and Steiner points inside
   std::vector<Subface> subfaces_;

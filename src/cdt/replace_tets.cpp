@@ -35,6 +35,8 @@ std::vector<TetId> CdtMesh::replace_tets(const std::vector<TetId>& old,
       outer[face_key(m.vertices(t), f)] = {m.neighbor(h), mark_[static_cast<std::size_t>(h)]};
     }
   }
+  ++epoch_;
+  for (TetId t : old) touch_corners(t);
   for (TetId t : old) m.kill_tet(t);
   std::vector<TetId> ids(fresh.size());
   for (auto& id : ids) id = m.new_tet();

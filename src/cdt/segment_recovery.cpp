@@ -1,4 +1,5 @@
 // Step 1 of recovery.h: every subsegment an edge of the mesh, by splitting.
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -35,6 +36,7 @@ Recovery::Recovery(const plc::Plc& plc, CdtMesh& mesh, long max_steiner)
   const std::size_t n = plc.num_vertices() + plc.segments.size();
   budget_ = max_steiner >= 0 ? static_cast<std::size_t>(max_steiner) : 50 * n + 100000;
   chains_.resize(plc.segments.size());
+  chain_seen_.assign(plc.segments.size(), {-1});
   for (std::size_t s = 0; s < plc.segments.size(); ++s)
     chains_[s] = {plc.segments[s].a, plc.segments[s].b};
   facet_segments_.resize(plc.facets.size());
@@ -85,6 +87,9 @@ void Recovery::split_subsegment(int segment, std::size_t index) {
     charge_steiner_point();
     ++stats_.steiner_on_segments;
     chain.insert(chain.begin() + static_cast<std::ptrdiff_t>(index) + 1, s);
+    auto& seen = chain_seen_[static_cast<std::size_t>(segment)];
+    seen[index] = -1;
+    seen.insert(seen.begin() + static_cast<std::ptrdiff_t>(index) + 1, -1);
     for (int f : plc_.segments[static_cast<std::size_t>(segment)].facets)
       facet_dirty_[static_cast<std::size_t>(f)] = 1;
     return;
@@ -102,12 +107,22 @@ void Recovery::split_subsegment(int segment, std::size_t index) {
                   ": no split point near its middle can be inserted");
 }
 
+bool Recovery::subsegment_present(int segment, std::size_t i) {
+  const auto& chain = chains_[static_cast<std::size_t>(segment)];
+  std::int64_t& seen = chain_seen_[static_cast<std::size_t>(segment)][i];
+  const VertexId u = chain[i], w = chain[i + 1];
+  if (seen >= 0 && std::min(mesh_.touched(u), mesh_.touched(w)) <= seen) return true;
+  if (!mesh_.find_edge(u, w)) return false;
+  seen = mesh_.epoch();
+  return true;
+}
+
 bool Recovery::recover_segments() {
   bool changed = false;
   for (std::size_t s = 0; s < chains_.size(); ++s) {
     // A split adds one subsegment and moves on to re-check both halves.
     for (std::size_t i = 0; i + 1 < chains_[s].size();) {
-      if (mesh_.find_edge(chains_[s][i], chains_[s][i + 1])) {
+      if (subsegment_present(static_cast<int>(s), i)) {
         ++i;
         continue;
       }
