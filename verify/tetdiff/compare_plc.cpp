@@ -61,7 +61,8 @@ void compare_regions(const SideMesh& a, const PlcMeasures& ma, const SideMesh& b
     const auto [x, y] = sides;
     if (x && y && same_volume(*x, *y, exact)) continue;
     std::string item = (key.first ? std::string("regions without a region point")
-                                  : "region attribute " + num(key.second)) + ": volume ";
+                                  : "region attribute " + num(key.second)) +
+                       ": volume ";
     if (x && y)
       item += describe(x, a.name) + " vs " + describe(y, b.name);
     else

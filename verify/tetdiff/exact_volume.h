@@ -10,11 +10,11 @@
 namespace tetdiff {
 
 struct GroupVolume {
-  double key = 0;        // the tets' first attribute, or 0 for the total and the pool
-  bool pooled = false;   // the tets whose attribute no input region point gives
-  long long tets = 0;  // tets in the group
-  double volume = 0;   // the exact volume rounded to a double
-  std::string exact;   // 6 * volume as a reduced fraction "p/q": equal text, equal volume
+  double key = 0;       // the tets' first attribute, or 0 for the total and the pool
+  bool pooled = false;  // the tets whose attribute no input region point gives
+  long long tets = 0;   // tets in the group
+  double volume = 0;    // the exact volume rounded to a double
+  std::string exact;    // 6 * volume as a reduced fraction "p/q": equal text, equal volume
 };
 
 struct Volumes {
