@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <string>
 
 #include "cdt/carve_domain.h"
@@ -102,6 +103,18 @@ double largest_steiner_offset(const CdtMesh& mesh, const plc::Plc& plc) {
   return worst;
 }
 
+// "3.1e-17 (0.56 ulp of 0.5)": the offset, and in units in the last place of the largest
+// input coordinate, the scale the 8-ulp verification bound uses.
+std::string offset_text(double offset, const plc::Plc& plc) {
+  double largest = 0;
+  for (double c : plc.points) largest = std::max(largest, std::fabs(c));
+  const double ulp = std::nextafter(largest, INFINITY) - largest;
+  char text[96];
+  std::snprintf(text, sizeof text, "%.3g (%.3g ulp of %.3g)", offset, ulp > 0 ? offset / ulp : 0.0,
+                largest);
+  return text;
+}
+
 }  // namespace
 
 MeshData mesh_plc(const Options& options, const MeshData& in, const LogSink& log) {
@@ -179,7 +192,7 @@ MeshData mesh_plc(const Options& options, const MeshData& in, const LogSink& log
           " on a facet (left out)");
     if (options.verbose > 0) {
       log("  Largest Steiner point offset from its segment or facet: " +
-          std::to_string(largest_steiner_offset(mesh, plc)));
+          offset_text(largest_steiner_offset(mesh, plc), plc));
       log("  Regions: " + std::to_string(domain.attribute.size()) +
           ", hole points used: " + std::to_string(domain.holes_used));
       log("  Time: PLC checks " + std::to_string(t_plc) + " s, Delaunay " +
