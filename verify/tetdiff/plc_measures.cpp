@@ -90,7 +90,11 @@ PlcMeasures measure_plc_mesh(const tetmesh::MeshData& mesh, const tetmesh::MeshD
   for (std::size_t k = 0; k < input.num_regions(); ++k) named.push_back(input.regions[5 * k + 3]);
   r.volumes = exact_volumes(mesh, named);
   r.steiner_points = count_steiner_points(mesh, input);
-  if (!subfaces) return r;
+  // The verifier checks tet indices; .face ids are only checked here (a bad one would be read).
+  const bool faces_valid =
+      std::all_of(mesh.trifaces.begin(), mesh.trifaces.end(),
+                  [&](int v) { return v >= 0 && static_cast<std::size_t>(v) < mesh.num_points(); });
+  if (!subfaces || !faces_valid) return r;
   if (mesh.num_trifaces() > 0) r.regions = count_regions(mesh);
   r.marker_faces = static_cast<long long>(mesh.num_trifaces());
   r.have_markers = mesh.num_trifaces() > 0 && mesh.triface_markers.size() == mesh.num_trifaces();
