@@ -171,7 +171,7 @@ std::vector<double> spaced(Random& r, int cells, bool integer) {
 
 TEST(RandomPlc, AdjacentBoxesSharingFacesWithRegionPoints) {
   Random r(1);
-  for (int n = 0; n < 24; ++n) {
+  for (int n = 0; n < 120; ++n) {
     const int nx = 1 + r.below(3), ny = 1 + r.below(3), nz = 1 + r.below(2);
     std::vector<int> labels(static_cast<std::size_t>(nx * ny * nz));
     for (int& l : labels) l = r.below(4) == 0 ? 0 : 1 + r.below(3);
@@ -185,7 +185,7 @@ TEST(RandomPlc, AdjacentBoxesSharingFacesWithRegionPoints) {
 
 TEST(RandomPlc, AdjacentBoxesGetDistinctRegionAttributesWithAA) {
   Random r(2);
-  for (int n = 0; n < 16; ++n) {
+  for (int n = 0; n < 80; ++n) {
     const int nx = 1 + r.below(3), ny = 1 + r.below(2), nz = 1 + r.below(3);
     std::vector<int> labels(static_cast<std::size_t>(nx * ny * nz));
     for (int& l : labels) l = r.below(5) == 0 ? 0 : 1 + r.below(2);
@@ -200,7 +200,7 @@ TEST(RandomPlc, AdjacentBoxesGetDistinctRegionAttributesWithAA) {
 TEST(RandomPlc, IntegerGridBoxesAreCocircularEverywhere) {
   Random r(3);
   // Every unit face of a block of unit cubes is a facet: all vertices on a grid.
-  for (int n = 0; n < 8; ++n) {
+  for (int n = 0; n < 30; ++n) {
     const int nx = 1 + r.below(3), ny = 1 + r.below(3), nz = 1 + r.below(3);
     std::vector<int> labels(static_cast<std::size_t>(nx * ny * nz), 1);
     for (int& l : labels) l = 1 + r.below(2);
@@ -218,7 +218,7 @@ TEST(RandomPlc, IntegerGridBoxesAreCocircularEverywhere) {
 
 TEST(RandomPlc, BoxWithBoxShapedHole) {
   Random r(4);
-  for (int n = 0; n < 10; ++n) {
+  for (int n = 0; n < 40; ++n) {
     const PlcCase c = box_with_box_hole(r, n);
     MeshData out;
     mesh_and_check(c, "pQ", out);
@@ -247,7 +247,7 @@ TEST(RandomPlc, ThinSlabs) {
 TEST(RandomPlc, StarShapedPolyhedra) {
   Random r(6);
   int n = 0;
-  for (int levels : {1, 2})
+  for (int levels : {1, 2, 3})
     for (double bump : {0.05, 0.2, 0.4})
       for (int k = 0; k < 4; ++k) {
         const PlcCase c = star_polyhedron(r, levels, bump, n++);
@@ -260,8 +260,8 @@ TEST(RandomPlc, StarShapedPolyhedra) {
 TEST(RandomPlc, TwistedPrismsSchoenhardtFamily) {
   for (int n : {3, 4, 5, 6}) {
     const double limit = 0.9 * 180.0 / n;
-    for (int k = -6; k <= 6; ++k) {
-      const PlcCase c = twisted_prism(n, limit * k / 6);
+    for (int k = -12; k <= 12; ++k) {
+      const PlcCase c = twisted_prism(n, limit * k / 12);
       ASSERT_TRUE(c.expected.volume.has_value()) << c.name;
       MeshData out;
       mesh_and_check(c, "pQ", out);
@@ -279,7 +279,7 @@ TEST(RandomPlc, CombWithManyThinSlots) {
 }
 
 TEST(RandomPlc, ThinWedgesAtSmallDihedralAngles) {
-  for (double degrees : {5.0, 3.0, 2.0, 1.0}) {
+  for (double degrees : {5.0, 4.0, 3.0, 2.0, 1.5, 1.0}) {
     const PlcCase one = wedge_fan(1, degrees, 2.0);
     MeshData out;
     mesh_and_check(one, "pQ", out);
@@ -300,12 +300,12 @@ TEST(RandomPlc, ThinWedgesAtSmallDihedralAngles) {
 
 TEST(RandomPlc, FacetsWithHolePolygonsAndFacetHolePoints) {
   Random r(7);
-  for (int n = 0; n < 8; ++n) {
+  for (int n = 0; n < 30; ++n) {
     const PlcCase c = tunnel_box(r, n);
     MeshData out;
     mesh_and_check(c, "pQ", out);
   }
-  for (int n = 0; n < 4; ++n) {
+  for (int n = 0; n < 10; ++n) {
     const PlcCase c = stacked_boxes_with_holed_internal_facet(r);
     MeshData out;
     if (mesh_and_check(c, "pQAA", out)) expect_distinct_region_attributes(c, out);
@@ -314,11 +314,61 @@ TEST(RandomPlc, FacetsWithHolePolygonsAndFacetHolePoints) {
 
 TEST(RandomPlc, FacetsWithIsolatedPointsAndSegments) {
   Random r(8);
-  for (int n = 0; n < 12; ++n) {
+  for (int n = 0; n < 60; ++n) {
     const PlcCase c = box_with_points_and_segments(r, n);
     MeshData out;
     if (mesh_and_check(c, "pQ", out)) expect_isolated_points_and_segments(c, out);
   }
+}
+
+// The checks themselves must bite: each corruption of a correct mesh is reported.
+TEST(RandomPlc, PropertyChecksReportBrokenMeshes) {
+  Random r(9);
+  const PlcCase c = box_with_box_hole(r, 0);
+  MeshData out;
+  ASSERT_TRUE(mesh_and_check(c, "pQ", out));
+  ASSERT_GT(out.num_tets(), 2u);
+  {
+    MeshData bad = out;  // one tet missing: volume short, its neighbours' faces unmarked
+    bad.tets.resize(bad.tets.size() - 4);
+    const auto p = check_plc_mesh(c.in, bad, c.expected);
+    EXPECT_GE(p.size(), 2u) << joined(p);
+  }
+  {
+    MeshData bad = out;  // one tet inverted
+    std::swap(bad.tets[0], bad.tets[1]);
+    EXPECT_FALSE(check_plc_mesh(c.in, bad, c.expected).empty());
+  }
+  {
+    MeshData bad = out;  // a face with a marker no facet has
+    bad.triface_markers[0] = 7;
+    EXPECT_FALSE(check_plc_mesh(c.in, bad, c.expected).empty());
+  }
+  {
+    MeshData bad = out;  // two faces on different facets trade markers
+    std::size_t other = 1;
+    while (other < bad.triface_markers.size() && bad.triface_markers[other] == bad.triface_markers[0]) ++other;
+    ASSERT_LT(other, bad.triface_markers.size());
+    std::swap(bad.triface_markers[0], bad.triface_markers[other]);
+    EXPECT_GE(check_plc_mesh(c.in, bad, c.expected).size(), 2u);  // off plane, areas
+  }
+  {
+    Expected e = c.expected;  // a volume off by a relative 1e-9
+    *e.volume *= 1 + 1e-9L;
+    EXPECT_EQ(check_plc_mesh(c.in, out, e).size(), 1u);
+  }
+  // The derived expectations: a cube's enclosed volume, none for an open or doubled surface.
+  const double lo[3] = {0, 0, 0}, hi[3] = {1, 2, 3};
+  PlcBuilder b;
+  box_facets(b, lo, hi);
+  ASSERT_TRUE(enclosed_volume(b.mesh()).has_value());
+  EXPECT_NEAR(static_cast<double>(*enclosed_volume(b.mesh())), 6.0, 1e-15);
+  MeshData open = b.mesh();
+  open.facets.pop_back();
+  EXPECT_FALSE(enclosed_volume(open).has_value());
+  MeshData doubled = b.mesh();
+  doubled.facets.push_back(doubled.facets[0]);
+  EXPECT_FALSE(enclosed_volume(doubled).has_value());
 }
 
 }  // namespace
