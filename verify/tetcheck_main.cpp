@@ -1,7 +1,7 @@
 // tetcheck — validates a tetrahedral mesh (TetGen files from any tool) with tetverify.
 //   tetcheck MESHBASE [--input X.node | --plc X.poly|.smesh|.off|.stl|.ply|.mesh] [--delaunay]
 //            [--cdt] [--regions] [--distinct-regions] [--bounds] [--quality Q] [--max-volume A]
-//            [--tolerance T] [--steiner-ulps N] [--checks NAME,...]
+//            [--tolerance T] [--steiner-ulps N] [--no-merge] [--checks NAME,...]
 // Reads MESHBASE.node and MESHBASE.ele, and MESHBASE.face / .neigh / .vol when they exist; or
 // a Medit volume mesh MESHBASE.mesh (its Triangles become the listed faces with their refs).
 // Exit status: 0 every check passed, 1 a check failed, 2 bad usage or unreadable input.
@@ -29,7 +29,7 @@ const char* const kUsage =
     "usage: tetcheck MESHBASE [--input X.node | --plc X.poly] [--delaunay | --cdt] [--regions]\n"
     "                [--distinct-regions] [--bounds] [--quality Q] [--max-volume A] [--json]\n"
     "                [--timing] [--max-offenders N] [--tolerance T] [--steiner-ulps N]\n"
-    "                [--checks NAME,NAME...]\n"
+    "                [--no-merge] [--checks NAME,NAME...]\n"
     "  reads MESHBASE.node, MESHBASE.ele and, when present, MESHBASE.face, .neigh and .vol;\n"
     "  or the Medit volume mesh MESHBASE.mesh\n"
     "  --input X.node  the point set the mesh was made from (default: the mesh's own points)\n"
@@ -50,6 +50,9 @@ const char* const kUsage =
     "  --steiner-ulps N  without --tolerance: how far Steiner points (mesh vertices at no\n"
     "                  input point) may lie off their facet or segment, in ulps of the\n"
     "                  input's largest |coordinate| (default 8); input points stay exact\n"
+    "  --no-merge      with --plc: the mesh kept every input facet apart (tetmesh/tetgen -M);\n"
+    "                  by default exactly coplanar neighbours with one marker are checked as\n"
+    "                  one facet and the edges between them are not required\n"
     "  --checks A,B    run and report only these checks, e.g. --checks regions,holes\n"
     "                  (naming one turns its group on: regions, cdt, delaunay, bounds)\n"
     "  --json          print the results as JSON\n"
@@ -201,6 +204,8 @@ int main(int argc, char** argv) {
       if (!v) return usage_error("--checks needs a list of check names");
       checks = v;
       checks_given = true;
+    } else if (a == "--no-merge") {
+      req.merge_coplanar = false;
     } else if (a == "--tolerance" || a == "--steiner-ulps") {
       const char* v = value();
       double* target = a == "--tolerance" ? &req.tolerance : &req.steiner_ulps;

@@ -17,6 +17,7 @@ bool verify_output(const Options& o, const MeshData& in, const MeshData& out, st
   const bool refined = o.quality || o.fixed_volume || o.varying_volume || o.insert_points;
   // PLC checks apply when `in` has facets (-p): -C conformity, segments and face markers.
   req.plc_conformity = o.plc;
+  req.merge_coplanar = !o.no_merge;  // -M: every input facet and edge on its own
   if (o.region_attributes > 0) {
     req.regions = true;
     req.region_attribute_mode = o.region_attributes;

@@ -80,7 +80,8 @@ struct FacetRegion::Impl {
 
 FacetRegion::FacetRegion(const std::vector<double>& xyz,
                          const std::vector<std::vector<int>>& polygons,
-                         const std::vector<double>& holes, double planar_tolerance)
+                         const std::vector<double>& holes, double planar_tolerance,
+                         const InsideTest* inside)
     : impl_(std::make_unique<Impl>()) {
   Impl& m = *impl_;
   auto at = [&](int i) { return &xyz[3 * static_cast<std::size_t>(i)]; };
@@ -147,6 +148,14 @@ FacetRegion::FacetRegion(const std::vector<double>& xyz,
   for (auto vit = m.cdt.finite_vertices_begin(); vit != m.cdt.finite_vertices_end(); ++vit)
     if (vit->info() < -1 || vit->info() >= static_cast<int>(xyz.size() / 3)) vit->info() = -1;
 
+  if (inside) {
+    for (auto f = m.cdt.all_faces_begin(); f != m.cdt.all_faces_end(); ++f) {
+      std::array<int, 3> ids{f->vertex(0)->info(), f->vertex(1)->info(), f->vertex(2)->info()};
+      bool known = !m.cdt.is_infinite(f) && ids[0] >= 0 && ids[1] >= 0 && ids[2] >= 0;
+      f->info() = known && (*inside)(ids) ? 1 : 0;
+    }
+    return;
+  }
   // Flood fill the outside from the infinite faces and the hole points.
   std::deque<Cdt::Face_handle> todo;
   for (auto f = m.cdt.all_faces_begin(); f != m.cdt.all_faces_end(); ++f) {
@@ -214,6 +223,33 @@ int FacetRegion::locate_centroid(const double* a, const double* b, const double*
     default:
       return -1;
   }
+}
+
+int FacetRegion::axis() const { return impl_->axis; }
+
+int FacetRegion::polygon_orientation(const std::vector<double>& xyz,
+                                     const std::vector<int>& polygon) const {
+  const Impl& m = *impl_;
+  // Twice the signed area: the sum of the cross products of consecutive corners (shoelace),
+  // in exact rationals.
+  Exact twice = 0;
+  for (std::size_t k = 0; k < polygon.size(); ++k) {
+    Exact p[2], q[2];
+    m.exact_projection(&xyz[3 * static_cast<std::size_t>(polygon[k])], p);
+    m.exact_projection(&xyz[3 * static_cast<std::size_t>(polygon[(k + 1) % polygon.size()])], q);
+    twice += p[0] * q[1] - p[1] * q[0];
+  }
+  return twice > 0 ? 1 : (twice < 0 ? -1 : 0);
+}
+
+int FacetRegion::facing(const double* a, const double* b, const double* c) const {
+  const Impl& m = *impl_;
+  const double* q = m.plane.data();
+  auto turn = [&](const double* x, const double* y, const double* z) {
+    CGAL::Orientation o = CGAL::orientation(m.project(x), m.project(y), m.project(z));
+    return o == CGAL::LEFT_TURN ? 1 : (o == CGAL::RIGHT_TURN ? -1 : 0);
+  };
+  return turn(a, b, c) * turn(q, q + 3, q + 6);
 }
 
 void FacetRegion::add_covering(const double* a, const double* b, const double* c) {

@@ -34,6 +34,17 @@ std::vector<double> facet_corners(const Context& ctx, std::size_t f) {
   return xyz;
 }
 
+// "coplanar group {3 4 9}: " when f stands for an exact group (at most 8 members named).
+std::string group_name(const Context& ctx, const PlcFacets& plc, int f) {
+  const int g = plc.coplanar_group[f];
+  if (g < 0) return "";
+  std::string members;
+  const std::vector<int>& m = plc.coplanar_groups[g];
+  for (std::size_t k = 0; k < m.size() && k < 8; ++k) members += (k ? " " : "") + ctx.label(m[k]);
+  if (m.size() > 8) members += " ... (" + std::to_string(m.size()) + " facets)";
+  return "coplanar group {" + members + "}: ";
+}
+
 // An offset in ulps of the input's largest |coordinate|, for messages.
 std::string ulps(const PlcFacets& plc, double distance) {
   return number_text(distance / plc.scale_ulp, 3) + " ulp";
@@ -167,8 +178,12 @@ CheckResult check_conformity(Context& ctx) {
       uncovered += covered < 0;
       continue;
     }
+    // An exact group is compared as one facet: the union of its members.
+    const int g = plc.coplanar_group[f];
+    const exact::FacetRegion& holder = g >= 0 ? plc.group_regions[g] : region;
+    const double perimeter = g >= 0 ? plc.group_perimeter[g] : plc.perimeter[f];
     double covered = 0, area = 0;
-    int cmp = region.compare_area(&covered, &area);
+    int cmp = holder.compare_area(&covered, &area);
     if (cmp == 0) continue;
     // TetGen drops facets with no tet on either side (inside holes or outside the domain):
     // a facet no mesh face lies on is right when no tet meets it.
@@ -178,15 +193,16 @@ CheckResult check_conformity(Context& ctx) {
     }
     // Rounded Steiner points on its border move the covered area by at most the border's
     // length times their offset; the factor 2 leaves room for both sides of a segment.
-    const double slack = 2 * plc.bound * plc.perimeter[f];
-    const double difference = region.area_difference();
+    const double slack = 2 * plc.bound * perimeter;
+    const double difference = holder.area_difference();
     if ((plc.inexact[f] || plc.tolerant) && std::fabs(difference) <= slack) {
       ++within;
       continue;
     }
     ++uncovered;
     out.item("facet", static_cast<long long>(f), facet_corners(ctx, f),
-             "the " + std::to_string(plc.facet_faces[f].size()) + " mesh faces on it cover area " +
+             group_name(ctx, plc, static_cast<int>(f)) + "the " +
+                 std::to_string(plc.facet_faces[f].size()) + " mesh faces on it cover area " +
                  number_text(covered) + (cmp < 0 ? " < " : " > ") + "its area " +
                  number_text(area) +
                  (plc.inexact[f] || plc.tolerant
@@ -196,7 +212,8 @@ CheckResult check_conformity(Context& ctx) {
   }
   for (const auto& [tf, f] : plc.straddling)
     out.face(ctx, -1, outward_face(ctx.mesh(), tf),
-             "lies on the plane of " + facet_name(ctx, f) + " and crosses one of its edges");
+             "lies on the plane of " + facet_name(ctx, f) + " and crosses one of its edges" +
+                 (plc.coplanar_group[f] >= 0 ? " (of its coplanar group)" : ""));
   for (const PlcFacets::Stray& s : plc.stray)
     out.point(ctx, s.vertex,
               "Steiner point " + number_text(s.distance, 3) + " (" + ulps(plc, s.distance) +
@@ -211,6 +228,12 @@ CheckResult check_conformity(Context& ctx) {
     }
   const long long moved = report_moved_input_points(ctx, out);
   r.note = steiner_note(ctx, nearly_planar, off_plane);
+  long long grouped = 0;
+  for (const auto& g : plc.coplanar_groups) grouped += static_cast<long long>(g.size());
+  if (!plc.coplanar_groups.empty())
+    r.note += "; " + std::to_string(plc.coplanar_groups.size()) +
+              " groups of exactly coplanar facets (" + std::to_string(grouped) +
+              " facets) compared as one each, their shared edges not required";
   r.counts = {{"facets", static_cast<long long>(nf)},
               {"faces_on_facets", faces_on_facets},
               {"facets_not_covered", uncovered},
@@ -222,6 +245,9 @@ CheckResult check_conformity(Context& ctx) {
               {"steiner_points_off_facets", static_cast<long long>(plc.stray.size())},
               {"input_points_not_exact", moved},
               {"facets_covered_within_bound", within},
+              {"coplanar_groups", static_cast<long long>(plc.coplanar_groups.size())},
+              {"facets_in_coplanar_groups", grouped},
+              {"faces_over_flat_tets", plc.faces_over_flat_tets},
               {"largest_offset_ulps",
                static_cast<long long>(std::ceil(
                    std::max(plc.facet_offset.distance, plc.segment_offset.distance) /
@@ -258,7 +284,7 @@ CheckResult check_segments(Context& ctx) {
           out.item("input point", i, xyz(i),
                    "corner of " + facet_name(ctx, static_cast<int>(f)) + " is not a mesh vertex");
         }
-  long long broken = 0, mesh_edges = 0, merged = 0;
+  long long broken = 0, mesh_edges = 0, merged = 0, dropped = 0;
   long long outside = 0;
   for (const PlcFacets::Segment& s : plc.segments) {
     if (plc.outside[s.facet]) {
@@ -271,6 +297,10 @@ CheckResult check_segments(Context& ctx) {
     }
     int va = plc.input_vertex[s.a], vb = plc.input_vertex[s.b];
     if (va < 0 || vb < 0 || va == vb) continue;  // reported above, or a zero-length edge
+    if (s.dropped) {
+      ++dropped;
+      continue;
+    }
     if (s.merged) {
       ++merged;
       continue;
@@ -285,6 +315,7 @@ CheckResult check_segments(Context& ctx) {
               {"mesh_edges_on_segments", mesh_edges},
               {"segments_not_covered", broken},
               {"segments_of_facets_outside_domain", outside},
+              {"edges_inside_coplanar_groups", dropped},
               {"facet_points_missing", missing_points}};
   if (plc.tolerant) r.counts.push_back({"segments_inside_merged_facets", merged});
   if (plc.segment_offset.vertex >= 0)

@@ -11,6 +11,7 @@
 #pragma once
 
 #include <array>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -19,12 +20,19 @@ namespace tetverify::exact {
 
 class FacetRegion {
  public:
+  // Decides which triangles of the constrained triangulation (as point ids into `xyz`) are
+  // in the region, instead of the flood fill: used for the union of exactly coplanar facets
+  // (plc_coplanar.h), whose enclosed openings no flood fill from the outside would find.
+  using InsideTest = std::function<bool(const std::array<int, 3>&)>;
+
   // `xyz`: 3 doubles per point; `polygons`: point indices; `holes`: 3 doubles per hole point.
   // `planar_tolerance` > 0 (tetcheck --tolerance): the points need only lie within that
   // distance of the plane, which then goes through the facet's largest triangle of points
   // (first point, farthest point, largest area) rather than through its first three.
+  // `inside` (optional): the region's triangles are those it accepts (no hole points then).
   FacetRegion(const std::vector<double>& xyz, const std::vector<std::vector<int>>& polygons,
-              const std::vector<double>& holes, double planar_tolerance = 0);
+              const std::vector<double>& holes, double planar_tolerance = 0,
+              const InsideTest* inside = nullptr);
   ~FacetRegion();
   FacetRegion(FacetRegion&&) noexcept;
 
@@ -43,6 +51,16 @@ class FacetRegion {
   // Where the centroid of triangle (a, b, c), whose corners are on the plane, lies:
   // +1 inside the region, 0 on a polygon edge or at a facet point, -1 outside.
   int locate_centroid(const double* a, const double* b, const double* c) const;
+  // The coordinate dropped by the projection (0, 1 or 2). Exactly coplanar facets share it.
+  int axis() const;
+  // Sign of the polygon's signed area in this region's projection (exact; `polygon` indexes
+  // `xyz`): +1 counterclockwise, -1 clockwise, 0 degenerate. For a simple polygon the
+  // interior lies left of each directed edge exactly when it is +1.
+  int polygon_orientation(const std::vector<double>& xyz, const std::vector<int>& polygon) const;
+  // Orientation of triangle (a, b, c) against the plane's (first three plane points), in the
+  // projection, exactly: +1 its normal (right-hand rule) points the same way, -1 the other
+  // way, 0 its projection is degenerate.
+  int facing(const double* a, const double* b, const double* c) const;
   // Adds the triangle's area to the covered area (exact).
   void add_covering(const double* a, const double* b, const double* c);
   // Sign of (covered area - region area), exact; the doubles receive the rounded true areas.

@@ -7,6 +7,7 @@
 
 #include "context.h"
 #include "exact_geometry.h"
+#include "plc_coplanar.h"
 #include "plc_steiner.h"
 
 namespace tetverify {
@@ -287,8 +288,15 @@ PlcFacets build_plc_facets(Context& ctx) {
     out.bbox.push_back(box);
     out.perimeter.push_back(perimeter);
   }
+  find_coplanar_groups(ctx, out, ctx.request().merge_coplanar);
   // Rounded Steiner points on a facet's border may stick out of its box by up to the bound.
+  // Faces on an exact group may cross between its members: they lie in the group's box.
   std::vector<std::array<double, 6>> reach = out.bbox;
+  for (const std::vector<int>& g : out.coplanar_groups)
+    for (int f : g) {
+      grow(reach[g.front()], out.bbox[f].data());
+      grow(reach[g.front()], out.bbox[f].data() + 3);
+    }
   for (auto& b : reach)
     for (int k = 0; k < 3; ++k) b[k] -= out.bound, b[3 + k] += out.bound;
 
@@ -316,20 +324,20 @@ PlcFacets build_plc_facets(Context& ctx) {
     boundary_face = p < 0;
     // With a tolerance a face may reach out of its facet's box: the mesher merged facets and
     // flipped an edge between them. Its centroid is still in one of them.
-    candidates.assign(grid.near(ctx.point(v[0])).begin(), grid.near(ctx.point(v[0])).end());
-    if (out.tolerant) {
-      for (int k = 1; k < 3; ++k)
-        for (int f : grid.near(ctx.point(v[k]))) candidates.push_back(f);
-      std::sort(candidates.begin(), candidates.end());
-      candidates.erase(std::unique(candidates.begin(), candidates.end()), candidates.end());
-    }
+    // A face crossing an edge between members of an exact group may have its first corner in
+    // the box of a member that does not hold it: every corner's facets are candidates then.
+    candidates.clear();
+    for (int k = 0; k < (out.tolerant || !out.coplanar_groups.empty() ? 3 : 1); ++k)
+      for (int f : grid.near(ctx.point(v[k]))) candidates.push_back(out.group_front(f));
+    std::sort(candidates.begin(), candidates.end());
+    candidates.erase(std::unique(candidates.begin(), candidates.end()), candidates.end());
     // The first facet holding the face (coplanar facets may overlap); with a tolerance the
     // one whose plane is nearest, as nearly coplanar neighbours hold it too.
     int chosen = kNoFacet;
     std::array<double, 3> chosen_d{};
     double nearest = std::numeric_limits<double>::infinity();
     for (int f : candidates) {
-      exact::FacetRegion& region = out.regions[f];
+      exact::FacetRegion& region = out.holder(f);
       if ((!out.tolerant && !contains(reach[f], box)) || !region.problem().empty()) continue;
       std::array<double, 3> d{};
       if (!on_plane(f, v[0], &d[0]) || !on_plane(f, v[1], &d[1]) || !on_plane(f, v[2], &d[2]))
@@ -344,7 +352,22 @@ PlcFacets build_plc_facets(Context& ctx) {
     out.face_facet[tf] = chosen;
     if (p >= 0) out.face_facet[p] = chosen;
     out.facet_faces[chosen].push_back(static_cast<int>(tf));
-    out.regions[chosen].add_covering(ctx.point(v[0]), ctx.point(v[1]), ctx.point(v[2]));
+    // The tet on the side the facet's normal points to, when it has all four corners on the
+    // facet, is a sliver of rounded points lying flat on it: the facet under it is counted
+    // once, by the faces on its upper side (over every stack of slivers exactly one face has
+    // no flat tet above it). v is listed outward from tet tf / 4.
+    exact::FacetRegion& holder = out.holder(chosen);
+    const int facing = holder.facing(ctx.point(v[0]), ctx.point(v[1]), ctx.point(v[2]));
+    const int upper = facing < 0 ? static_cast<int>(tf) : (facing > 0 ? p : -1);
+    if (upper >= 0) {
+      const int apex = ctx.tet(static_cast<std::size_t>(upper / 4))[upper % 4];
+      double d = 0;
+      if (holder.near_plane(ctx.point(apex), out.steiner[apex] ? out.bound : 0, &d)) {
+        ++out.faces_over_flat_tets;
+        continue;
+      }
+    }
+    holder.add_covering(ctx.point(v[0]), ctx.point(v[1]), ctx.point(v[2]));
     out.covered_area[chosen] += triangle_area(ctx.point(v[0]), ctx.point(v[1]), ctx.point(v[2]));
     for (int k = 0; k < 3; ++k) {
       if (out.steiner[v[k]] || chosen_d[k] > 0) out.inexact[chosen] = 1;
@@ -374,7 +397,8 @@ PlcFacets build_plc_facets(Context& ctx) {
 
   out.outside.assign(nf, 0);
   for (std::size_t f = 0; f < nf; ++f) {
-    if (!out.regions[f].problem().empty() || !out.facet_faces[f].empty()) continue;
+    if (!out.regions[f].problem().empty() || !out.facet_faces[out.group_front(f)].empty())
+      continue;
     if (out.domain.problem.empty()) {
       bool borders = false;
       for (std::size_t i = first_triangle[f]; i < first_triangle[f + 1]; ++i)
@@ -383,6 +407,12 @@ PlcFacets build_plc_facets(Context& ctx) {
     } else {
       out.outside[f] = !meets_a_tet(ctx, out.regions[f]);
     }
+  }
+  // A group is outside the domain when all its members are.
+  for (const std::vector<int>& g : out.coplanar_groups) {
+    char all = 1;
+    for (int f : g) all = all && out.outside[f];
+    for (int f : g) out.outside[f] = all;
   }
 
   Adjacency adj = mesh_edges(ctx);
@@ -394,6 +424,7 @@ PlcFacets build_plc_facets(Context& ctx) {
         int va = out.input_vertex[s.a], vb = out.input_vertex[s.b];
         if (va >= 0 && vb >= 0 && va != vb)
           walk(ctx, adj, va, vb, s, out, static_cast<int>(out.segments.size()));
+        s.dropped = is_dropped_edge(ctx, out, s.a, s.b);
         out.segments.push_back(std::move(s));
       }
     }

@@ -40,8 +40,20 @@ struct PlcFacets {
   std::vector<double> perimeter;     // per facet: length of its polygon edges
   std::vector<char> inexact;         // per facet: a face on it has a corner off its plane or
                                      // a Steiner corner (areas may differ within the bound)
-  // With a tolerance: facets merged by the mesher (their shared segment is not in the mesh and
-  // they are coplanar within the bound); per facet its group's smallest facet, and the groups.
+  // Exactly coplanar facets merged as tetmesh -p and TetGen without -M do (plc_coplanar.h,
+  // VerifyRequest::merge_coplanar): per facet the index of its group, or -1; the groups
+  // (members in increasing order, at least two); per group the region of the members' union
+  // (the edges between members are not its constraints), and the length of its border.
+  std::vector<int> coplanar_group;
+  std::vector<std::vector<int>> coplanar_groups;
+  std::vector<exact::FacetRegion> group_regions;
+  std::vector<double> group_perimeter;
+  // The edges between members (distinct input point ids, smaller first), sorted: not segments.
+  std::vector<std::array<int, 2>> dropped_edges;
+  // Per facet its group's smallest facet (exact groups, joined with a tolerance by the
+  // mesher's merges of nearly coplanar facets); the tolerance groups of more than one exact
+  // group or facet (their shared segment is not in the mesh and they are coplanar within the
+  // bound).
   std::vector<int> merge_group;
   std::vector<std::vector<int>> merged;
   std::vector<exact::FacetRegion> regions;    // per facet
@@ -49,8 +61,13 @@ struct PlcFacets {
   // Per face incidence tf (both sides of a face): the facet whose region contains the face
   // (its three corners on the plane, its centroid inside the region), or kNoFacet.
   std::vector<int> face_facet;
-  // Per facet: one incidence of every mesh face on it.
+  // Per facet: one incidence of every mesh face on it (all faces of an exact group are listed
+  // at its smallest facet, and add their area to its group region).
   std::vector<std::vector<int>> facet_faces;
+  // Faces on a facet that do not add to its covered area: the tet on the side its normal
+  // points to has all four corners on the facet (within the Steiner bound). Rounded Steiner
+  // points make such slivers; their faces lie over the same part of the facet twice.
+  long long faces_over_flat_tets = 0;
   // The PLC's domain from the facets alone (plc_domain.h); problem set when not computable.
   exact::PlcDomain domain;
   long long facet_triangles = 0;
@@ -69,6 +86,7 @@ struct PlcFacets {
     std::vector<int> chain;  // empty: not covered
     int stuck = -1;          // where the walk along it stopped (mesh vertex), or -1
     bool merged = false;     // (tolerance) not covered: it lies between two merged facets
+    bool dropped = false;    // an edge between two members of an exact coplanar group
   };
   std::vector<Segment> segments;
 
@@ -80,6 +98,14 @@ struct PlcFacets {
   std::vector<std::vector<int>> region_tets, hole_tets;
 
   bool is_constraint(int tf) const { return face_facet[tf] != kNoFacet; }
+  // The region faces on facet f are located in and counted on: its group's, or its own.
+  exact::FacetRegion& holder(int f) {
+    return coplanar_group[f] >= 0 ? group_regions[coplanar_group[f]] : regions[f];
+  }
+  // The facet that stands for f's exact group (its smallest member), or f.
+  int group_front(int f) const {
+    return coplanar_group[f] >= 0 ? coplanar_groups[coplanar_group[f]].front() : f;
+  }
 };
 
 // Requires valid indices (Context::indices_ok).

@@ -61,7 +61,7 @@ void set_steiner_bound(Context& ctx, PlcFacets& plc) {
 void find_merged_facets(const Context& ctx, PlcFacets& plc) {
   const int nf = static_cast<int>(plc.regions.size());
   plc.merge_group.resize(nf);
-  std::iota(plc.merge_group.begin(), plc.merge_group.end(), 0);
+  for (int f = 0; f < nf; ++f) plc.merge_group[f] = plc.group_front(f);
   if (!plc.tolerant) return;
   // Segments by their end points (mesh vertices, so duplicate input points agree).
   std::map<std::pair<int, int>, std::vector<int>> by_ends;
@@ -74,10 +74,11 @@ void find_merged_facets(const Context& ctx, PlcFacets& plc) {
     if (plc.input_vertex[s.a] >= 0 && plc.input_vertex[s.b] >= 0)
       by_ends[ends(s)].push_back(static_cast<int>(k));
   }
-  std::vector<int> parent(nf);
-  std::iota(parent.begin(), parent.end(), 0);
+  // Exact groups (plc_coplanar.h) are joined as wholes.
+  std::vector<int> parent(plc.merge_group);
   for (PlcFacets::Segment& s : plc.segments) {
-    if (!s.chain.empty() || plc.input_vertex[s.a] < 0 || plc.input_vertex[s.b] < 0) continue;
+    if (!s.chain.empty() || s.dropped || plc.input_vertex[s.a] < 0 || plc.input_vertex[s.b] < 0)
+      continue;
     auto it = by_ends.find(ends(s));
     if (it == by_ends.end()) continue;
     std::vector<int> facets;
@@ -98,8 +99,13 @@ void find_merged_facets(const Context& ctx, PlcFacets& plc) {
   std::map<int, std::vector<int>> groups;
   for (int f = 0; f < nf; ++f) groups[find_root(parent, f)].push_back(f);
   for (auto& [root, members] : groups) {
+    // A group that is one exact group stays compared as such (exactly, check_conformity.cpp).
+    bool one_exact_group = true;
+    for (int f : members)
+      one_exact_group = one_exact_group && plc.group_front(f) == members.front();
+    if (one_exact_group) continue;
     for (int f : members) plc.merge_group[f] = members.front();
-    if (members.size() > 1) plc.merged.push_back(members);
+    plc.merged.push_back(members);
   }
 }
 

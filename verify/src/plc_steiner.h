@@ -14,8 +14,9 @@ void set_steiner_bound(Context& ctx, PlcFacets& plc);
 
 // With a tolerance: a segment the mesh does not cover, all of whose facets (the facets that
 // have the same edge) are coplanar within plc.bound, lies between facets the mesher merged:
-// those facets join one group (plc.merge_group, plc.merged) and the segment is marked merged.
-// Without a tolerance every facet is its own group.
+// those facets join one group (plc.merge_group, plc.merged) and the segment is marked merged;
+// exact groups (plc_coplanar.h) join as wholes. Without a tolerance merge_group holds the exact
+// groups only.
 void find_merged_facets(const Context& ctx, PlcFacets& plc);
 
 }  // namespace tetverify

@@ -58,6 +58,12 @@ struct VerifyRequest {
   // are accepted, and adjacent nearly coplanar facets whose shared edge the mesh dropped
   // count as merged (TetGen without -M). Areas and volume are then compared within bounds.
   double tolerance = 0;
+  // Exactly coplanar edge-adjacent facets with one marker lie on opposite sides of an edge
+  // that no other facet has: the mesher may merge them (tetmesh -p, TetGen -p; -M turns it
+  // off), so the edge need not be a segment and faces may cross it. True: such facets are
+  // checked as one (their union covered exactly, the edge not required); false (-M meshes):
+  // every facet and edge on its own.
+  bool merge_coplanar = true;
   // Names of the checks to run and report (tetcheck --checks); empty: all that the flags
   // above select. indices and orientation always run first (the others rely on them) but are
   // reported only when named.
