@@ -36,8 +36,9 @@ struct Verified {
   long long holes_filled = -1;  // hole points inside tets; -1: the holes check did not run
 };
 
+// `merges`: the side may merge coplanar facets (tetmesh -p without -M; tetgen always gets -M).
 Verified verify_side(const SideRun& run, const tetmesh::MeshData& input, const tetmesh::Options& o,
-                     bool point_set, std::size_t max_items, SideSummary& s) {
+                     bool point_set, bool merges, std::size_t max_items, SideSummary& s) {
   Verified v;
   tetverify::VerifyRequest req;
   req.delaunay = point_set;
@@ -45,6 +46,7 @@ Verified verify_side(const SideRun& run, const tetmesh::MeshData& input, const t
   req.regions = !point_set;
   req.region_attribute_mode = o.region_attributes;
   req.cdt = !point_set && o.check >= 2 && !o.quality;
+  req.merge_coplanar = merges;
   if (o.quality) req.max_radius_edge = o.min_ratio;
   if (o.fixed_volume) req.max_volume = o.max_volume;
   req.max_offenders = max_items;
@@ -136,8 +138,10 @@ Row cross_check(const std::string& input, const std::string& switches, const Cro
   row.tetgen = summarize(ref, false);
 
   Verified vo, vr;
-  if (ours.have_mesh) vo = verify_side(ours, in, options, point_set, c.max_items, row.tetmesh);
-  if (ref.have_mesh) vr = verify_side(ref, in, options, point_set, c.max_items, row.tetgen);
+  const bool tetmesh_merges = !options.no_merge;
+  if (ours.have_mesh)
+    vo = verify_side(ours, in, options, point_set, tetmesh_merges, c.max_items, row.tetmesh);
+  if (ref.have_mesh) vr = verify_side(ref, in, options, point_set, false, c.max_items, row.tetgen);
 
   if (ours.have_mesh && ref.have_mesh) {
     // Degeneracy is a property of the input; a side whose mesh is broken cannot judge it.
