@@ -1,4 +1,4 @@
-// libFuzzer target for `tetrahedralize("pQ", plc)`: the constrained Delaunay tetrahedralization
+// libFuzzer target for `tetrahedralize("pQS400", plc)`: the constrained Delaunay tetrahedralization
 // of small PLCs built from the bytes. Every run must either throw tetmesh::Error of kind Input or
 // Infeasible, or return a mesh passing the checks of tests/unit/cdt/plc_properties.h (exact
 // self-check, positive tets, volume = enclosed volume when the facets bound one closed surface,
@@ -11,7 +11,7 @@
 //   bit 0     0: a free PLC: 4 to 12 points on a grid, 1 to 16 triangles or quads;
 //             1: a closed template surface (tetrahedron, octahedron, cube, twisted prism, two
 //                stacked cubes with an internal facet) with its vertices moved on the grid;
-//   bit 1     switches "pQA" instead of "pQ"   bit 2  add a volume hole point
+//   bit 1     switches "pQAS400" instead of "pQS400"   bit 2  add a volume hole point
 //   bit 3     add region points                bit 5  quarter grid (step 1/4) instead of 1/2
 //   bit 6     add isolated points and segments inside facets (exactly on their planes)
 #include <cstddef>
@@ -253,7 +253,10 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   in.facet_markers.clear();
   for (std::size_t f = 0; f < in.facets.size(); ++f) in.facet_markers.push_back(100 + static_cast<int>(f));
 
-  const char* switches = (flags & 2u) ? "pQA" : "pQ";
+  // -S caps recovery so that a PLC needing thousands of Steiner points (conforming recovery on
+  // sharp dihedral angles, corpora/regressions/twisted-prism-steiner-blowup) ends in a budget
+  // error instead of a libFuzzer timeout; the budget path itself is then fuzzed too.
+  const char* switches = (flags & 2u) ? "pQAS400" : "pQS400";
   MeshData out;
   try {
     out = tetmesh::tetrahedralize(switches, in);
