@@ -9,7 +9,8 @@
 //
 // Constraint marks. face_mark(h) is the id of the subface (a triangle of a PLC facet) that the
 // face with handle h is, or kNoSubface. A marked face is recorded on both of its tets, and
-// insertion never lets a cavity cross one (insert_vertex): recovered facets stay recovered.
+// insertion never lets a cavity cross one (insert_vertex). Recovery (recovery.h) marks the
+// subfaces once they are all present; insertions after that (-i) keep them.
 //
 // Vertex -> tet. Every vertex in the mesh has tet_of_vertex(v), a live tet having it as a
 // corner, kept up to date by insert_vertex; the star queries (find_edge, find_face) start there.
@@ -53,7 +54,8 @@ class CdtMesh {
   PointKind kind(VertexId v) const { return kind_[static_cast<std::size_t>(v)]; }
   int owner(VertexId v) const { return owner_[static_cast<std::size_t>(v)]; }
 
-  // Appends a Steiner point (not yet in the tetrahedralization: call insert_vertex).
+  // Appends a Steiner point (not yet in the tetrahedralization: call insert_vertex). May move
+  // the point array: pointers from point() do not survive it.
   VertexId add_point(const double xyz[3], PointKind kind, int owner);
   // Forgets the last point added when its insertion failed.
   void drop_last_point();

@@ -160,22 +160,30 @@ void Recovery::unmark_facet_subfaces_near(int facet, const double* p, VertexId a
 bool Recovery::refine_missing_subface(int facet, int id) {
   const std::size_t f = static_cast<std::size_t>(facet);
   const Subface sf = subfaces_[static_cast<std::size_t>(id)];
-  const double* a = mesh_.point(sf.v[0]);
-  const double* b = mesh_.point(sf.v[1]);
-  const double* c = mesh_.point(sf.v[2]);
+  // Copies: add_point may move the point array.
+  double a[3], b[3], c[3];
+  for (int k = 0; k < 3; ++k) {
+    a[k] = mesh_.point(sf.v[0])[k];
+    b[k] = mesh_.point(sf.v[1])[k];
+    c[k] = mesh_.point(sf.v[2])[k];
+  }
   double centre[3];
   circumcentre(a, b, c, centre);
-  // A circumcentre in a subsegment's diametral sphere splits that subsegment instead
-  // (Ruppert's rule): facet points then never crowd the facet's boundary.
-  for (int s : facet_segments_[f]) {
-    const auto& chain = chains_[static_cast<std::size_t>(s)];
-    for (std::size_t i = 0; i + 1 < chain.size(); ++i) {
-      if (inside_diametral_sphere(mesh_.point(chain[i]), mesh_.point(chain[i + 1]), centre)) {
-        split_subsegment(s, i);
-        return true;
+  // A point in a subsegment's diametral sphere splits that subsegment instead (Ruppert's
+  // rule): facet points then never crowd the facet's boundary.
+  auto split_encroached = [&](const double* x) {
+    for (int s : facet_segments_[f]) {
+      const auto& chain = chains_[static_cast<std::size_t>(s)];
+      for (std::size_t i = 0; i + 1 < chain.size(); ++i) {
+        if (inside_diametral_sphere(mesh_.point(chain[i]), mesh_.point(chain[i + 1]), x)) {
+          split_subsegment(s, i);
+          return true;
+        }
       }
     }
-  }
+    return false;
+  };
+  if (split_encroached(centre)) return true;
   // The circumcentre must lie in the facet (in a subface, in the projection); else the
   // centroid of the missing subface, which always does.
   const int axis = plc_.facets[f].drop_axis;
@@ -194,6 +202,7 @@ bool Recovery::refine_missing_subface(int facet, int id) {
   }
   double centroid[3];
   for (int k = 0; k < 3; ++k) centroid[k] = (a[k] + b[k] + c[k]) / 3;
+  if (!inside && split_encroached(centroid)) return true;
   const double* candidates[2] = {inside ? centre : centroid, centroid};
   for (const double* x : candidates) {
     unmark_facet_subfaces_near(facet, x, -1, -1);
@@ -240,9 +249,10 @@ bool Recovery::mark_present_subfaces(int facet, int& missing) {
       const Subface& sf = subfaces_[static_cast<std::size_t>(id)];
       h = mesh_.find_face(sf.v[0], sf.v[1], sf.v[2]);
     }
-    // A face already marked by another facet's identical subface stays with it.
+    // A face already marked by another facet's identical subface stays with it (and then
+    // this subface does not count as marked: unmarking the other must not hide it).
     if (mesh_.face_mark(h) == kNoSubface) mesh_.set_face_mark(h, id);
-    subface_marked_[static_cast<std::size_t>(id)] = 1;
+    subface_marked_[static_cast<std::size_t>(id)] = mesh_.face_mark(h) == id ? 1 : 0;
   }
   return missing < 0;
 }

@@ -26,7 +26,10 @@ ExtraPoints insert_extra_points(CdtMesh& mesh, const Domain& domain, const std::
       case InsertStatus::Duplicate:
         ++r.duplicate;
         break;
-      default:
+      case InsertStatus::LosesVertex:
+        ++r.refused;
+        break;
+      case InsertStatus::NotVisible:
         ++r.on_facet;
         break;
     }

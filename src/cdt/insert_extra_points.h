@@ -16,6 +16,7 @@ namespace tetmesh::cdt {
 
 struct ExtraPoints {
   std::size_t inserted = 0, outside = 0, duplicate = 0, on_facet = 0;
+  std::size_t refused = 0;  // no valid cavity without removing a vertex
 };
 
 // `domain` must describe `mesh` as it is; the caller carves again afterwards (tets change).

@@ -142,12 +142,10 @@ InsertStatus CdtMesh::insert_vertex(VertexId v, TetId hint) {
 
   // No vertex of the cavity may be lost: each must be a corner of some boundary face.
   {
-    const std::uint32_t on_boundary = next_stamp();
     std::vector<VertexId> corners;
     for (const BoundaryFace& bf : boundary)
       for (int k = 0; k < 3; ++k) corners.push_back(m.vertices(bf.tet)[kFaceCorners[bf.face][k]]);
     std::sort(corners.begin(), corners.end());
-    (void)on_boundary;
     for (TetId t : cavity)
       for (int c = 0; c < 4; ++c)
         if (!std::binary_search(corners.begin(), corners.end(), m.vertices(t)[c]))
@@ -173,12 +171,20 @@ InsertStatus CdtMesh::insert_vertex(VertexId v, TetId hint) {
     nt.mark = mark_[static_cast<std::size_t>(h)];
     fresh.push_back(nt);
   }
+  // New slots first (new_tet may throw when tet handles would overflow): until the cavity is
+  // killed below, a failure leaves the mesh as it was.
+  std::vector<TetId> ids;
+  ids.reserve(fresh.size());
+  try {
+    for (std::size_t i = 0; i < fresh.size(); ++i) ids.push_back(m.new_tet());
+  } catch (...) {
+    for (TetId t : ids) m.kill_tet(t);
+    throw;
+  }
   ++epoch_;
   for (TetId t : cavity) touch_corners(t);
   touched_[static_cast<std::size_t>(v)] = epoch_;
   for (TetId t : cavity) m.kill_tet(t);
-  std::vector<TetId> ids(fresh.size());
-  for (std::size_t i = 0; i < fresh.size(); ++i) ids[i] = m.new_tet();
   grow_marks();
   std::unordered_map<std::uint64_t, FaceHandle> waiting;
   waiting.reserve(2 * fresh.size());

@@ -189,7 +189,7 @@ MeshData mesh_plc(const Options& options, const MeshData& in, const LogSink& log
       log("  Added points (-i): " + std::to_string(extra.inserted) + " inserted, " +
           std::to_string(extra.outside) + " outside the domain, " +
           std::to_string(extra.duplicate) + " on a vertex, " + std::to_string(extra.on_facet) +
-          " on a facet (left out)");
+          " on a facet, " + std::to_string(extra.refused) + " with no valid cavity (left out)");
     if (options.verbose > 0) {
       log("  Largest Steiner point offset from its segment or facet: " +
           offset_text(largest_steiner_offset(mesh, plc), plc));

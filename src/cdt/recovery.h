@@ -10,13 +10,19 @@
 //     boundary recovery", 2002, sec. 5). With every segment a chain of Delaunay edges of the
 //     (perturbed) vertices, the PLC has a CDT (ibid., CDT theorem).
 //  2. Facets (facet_recovery.cpp). Each facet is triangulated in 2D (plc/triangulate_2d.h) with
-//     the Steiner points of its segments; a subface found as a mesh face is marked, which
-//     protects it from every later cavity. A subface still missing gets a Steiner point at its
-//     circumcentre, in the facet (Delaunay refinement of the facet, Shewchuk 2002 sec. 6 /
-//     Si's TetGen), unless that point encroaches a subsegment of the facet, which is then split
-//     instead; the facet is re-triangulated with the new point and its new subfaces checked.
-//  Both steps repeat until nothing is missing, within a budget of Steiner points (-S, or a
-//  default proportional to the input), so every input ends: meshed or a clear error.
+//     the Steiner points of its segments. A subface that is not a mesh face is first matched
+//     to the mesh by 2D flips (facet_flips.cpp: cocircular facets); if still missing it gets a
+//     Steiner point at its circumcentre, in the facet (Delaunay refinement of the facet,
+//     Shewchuk 2002 sec. 6), unless that point encroaches a subsegment of the facet, which is
+//     then split instead; the facet is re-triangulated with the new point.
+//  Every insertion is plain Bowyer-Watson (no face is marked during recovery), so the mesh stays
+//  the Delaunay tetrahedralization of its vertices: a conforming Delaunay tetrahedralization,
+//  constrained Delaunay too, and exact. A later insertion may remove a subsegment or subface
+//  found earlier, so both steps repeat until a whole pass finds everything present; then every
+//  subface is marked. Conforming recovery can need many Steiner points where facets meet at
+//  sharp angles; the budget of Steiner points (-S, or a default proportional to the input)
+//  bounds it, so every input ends: meshed or a clear error. (The marking paths with protect_
+//  on are the start of a constrained mode, not used yet.)
 #pragma once
 
 #include <cstddef>

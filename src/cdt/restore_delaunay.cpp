@@ -39,6 +39,7 @@ class Flipper {
       stack_.pop_back();
       if (try_flip(h)) ++flips;
     }
+    stats_.stuck += stack_.size();  // faces left unexamined when the budget ran out
     return stats_;
   }
 

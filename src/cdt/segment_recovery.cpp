@@ -64,8 +64,9 @@ void Recovery::charge_steiner_point() {
 void Recovery::split_subsegment(int segment, std::size_t index) {
   std::vector<VertexId>& chain = chains_[static_cast<std::size_t>(segment)];
   const VertexId a = chain[index], b = chain[index + 1];
-  const double* pa = mesh_.point(a);
-  const double* pb = mesh_.point(b);
+  // Copies: add_point below may move the point array (a failed try then retries from here).
+  const double pa[3] = {mesh_.point(a)[0], mesh_.point(a)[1], mesh_.point(a)[2]};
+  const double pb[3] = {mesh_.point(b)[0], mesh_.point(b)[1], mesh_.point(b)[2]};
   // A few fallback fractions for the rare split point that rounds onto a vertex or that no
   // valid cavity accepts.
   const double fractions[] = {split_fraction(mesh_, a, b), 0.5, 0.375, 0.625, 0.3, 0.7};

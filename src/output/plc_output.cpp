@@ -41,28 +41,49 @@ MeshData build_plc_output(const Options& options, const MeshData& in, const plc:
 
   MeshData out;
   out.first_number = options.zero_index ? 0 : in.first_number;
+  // Output points: the used vertices (all input points, duplicates too, with -J), then the
+  // used Steiner points. new_id: mesh vertex -> output point; from_input: output point ->
+  // input point, or -1 for a Steiner point.
   std::vector<int> new_id(nv, -1);
-  int next = 0;
-  for (std::size_t v = 0; v < nv; ++v) {
-    const bool keep = used[v] || (v < ninput && !options.jettison);
-    if (keep) new_id[v] = next++;
+  std::vector<int> from_input;
+  if (options.jettison) {
+    for (std::size_t v = 0; v < ninput; ++v)
+      if (used[v]) {
+        new_id[v] = static_cast<int>(from_input.size());
+        from_input.push_back(plc.input_of_vertex[v]);
+      }
+  } else {
+    for (std::size_t i = 0; i < in.num_points(); ++i) {
+      const std::size_t v = static_cast<std::size_t>(plc.vertex_of_input[i]);
+      if (plc.input_of_vertex[v] == static_cast<int>(i)) new_id[v] = static_cast<int>(i);
+      from_input.push_back(static_cast<int>(i));
+    }
   }
+  for (std::size_t v = ninput; v < nv; ++v)
+    if (used[v]) {
+      new_id[v] = static_cast<int>(from_input.size());
+      from_input.push_back(-1);
+    }
+  const int next = static_cast<int>(from_input.size());
   const std::size_t na = static_cast<std::size_t>(in.num_point_attributes);
   const bool attributes = na > 0 && in.point_attributes.size() >= na * in.num_points();
   out.num_point_attributes = attributes ? in.num_point_attributes : 0;
-  out.points.reserve(3 * static_cast<std::size_t>(next));
-  for (std::size_t v = 0; v < nv; ++v) {
-    if (new_id[v] < 0) continue;
-    const double* p = mesh.point(static_cast<VertexId>(v));
-    out.points.insert(out.points.end(), p, p + 3);
-    if (!attributes) continue;
-    if (v < ninput) {
-      const std::size_t src = static_cast<std::size_t>(plc.input_of_vertex[v]);
-      out.point_attributes.insert(out.point_attributes.end(), in.point_attributes.begin() + na * src,
-                                  in.point_attributes.begin() + na * (src + 1));
-    } else {
-      out.point_attributes.insert(out.point_attributes.end(), na, 0.0);
-    }
+  out.points.resize(3 * static_cast<std::size_t>(next));
+  for (std::size_t v = 0; v < nv; ++v)
+    if (new_id[v] >= 0)
+      std::copy(mesh.point(static_cast<VertexId>(v)), mesh.point(static_cast<VertexId>(v)) + 3,
+                out.points.begin() + 3 * new_id[v]);
+  for (std::size_t o = 0; o < from_input.size(); ++o)
+    if (from_input[o] >= 0)  // duplicates have no vertex of their own: their input coordinates
+      std::copy(in.points.begin() + 3 * from_input[o], in.points.begin() + 3 * from_input[o] + 3,
+                out.points.begin() + 3 * static_cast<std::ptrdiff_t>(o));
+  if (attributes) {
+    out.point_attributes.assign(na * static_cast<std::size_t>(next), 0.0);
+    for (std::size_t o = 0; o < from_input.size(); ++o)
+      if (from_input[o] >= 0)
+        std::copy(in.point_attributes.begin() + static_cast<std::ptrdiff_t>(na) * from_input[o],
+                  in.point_attributes.begin() + static_cast<std::ptrdiff_t>(na) * (from_input[o] + 1),
+                  out.point_attributes.begin() + static_cast<std::ptrdiff_t>(na * o));
   }
 
   const int region_columns = options.region_attributes > 0 ? 1 : 0;
@@ -114,15 +135,14 @@ MeshData build_plc_output(const Options& options, const MeshData& in, const plc:
     }
   }
   // Point markers (manual 4.1.1): input marker, else a facet's, else 1 on the boundary.
-  for (std::size_t v = 0; v < nv; ++v) {
-    const int id = new_id[v];
-    if (id < 0) continue;
-    int& m = point_marker[static_cast<std::size_t>(id)];
-    if (v < ninput && in.point_markers.size() == in.num_points()) {
-      const int given = in.point_markers[static_cast<std::size_t>(plc.input_of_vertex[v])];
+  const bool input_markers = in.point_markers.size() == in.num_points();
+  for (std::size_t o = 0; o < from_input.size(); ++o) {
+    int& m = point_marker[o];
+    if (input_markers && from_input[o] >= 0) {
+      const int given = in.point_markers[static_cast<std::size_t>(from_input[o])];
       if (given != 0) m = given;
     }
-    if (m == 0 && on_boundary[static_cast<std::size_t>(id)]) m = 1;
+    if (m == 0 && on_boundary[o]) m = 1;
   }
   out.point_markers = std::move(point_marker);
 

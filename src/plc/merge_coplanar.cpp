@@ -99,17 +99,30 @@ void add_opening_holes(const Plc& plc, const std::vector<const PlcFacet*>& membe
   const std::size_t nt = tris.size() / 3;
   std::vector<char> outside(nt, 0);
   for (std::size_t t = 0; t < nt; ++t) {
+    // A sample point strictly inside the triangle (checked exactly: a rounded centroid of a
+    // sliver can fall outside it); a triangle with none is taken as covered, which can only
+    // keep a member whole, never open a false hole.
+    const double* p[3];
+    for (int k = 0; k < 3; ++k) p[k] = &graph.xy[2 * static_cast<std::size_t>(tris[3 * t + k])];
+    const double weights[4][3] = {{1.0 / 3, 1.0 / 3, 1.0 / 3}, {0.5, 0.25, 0.25},
+                                  {0.25, 0.5, 0.25}, {0.25, 0.25, 0.5}};
+    bool sampled = false;
     Point2 c{0, 0};
-    for (int k = 0; k < 3; ++k) {
-      c[0] += graph.xy[2 * static_cast<std::size_t>(tris[3 * t + k])] / 3;
-      c[1] += graph.xy[2 * static_cast<std::size_t>(tris[3 * t + k]) + 1] / 3;
-    }
-    bool covered = false;
-    for (const PlcFacet* m : members)
-      if (inside_polygon(plc, m->polygons[0], c, axis)) {
-        covered = true;
+    for (const auto& w : weights) {
+      c = {w[0] * p[0][0] + w[1] * p[1][0] + w[2] * p[2][0],
+           w[0] * p[0][1] + w[1] * p[1][1] + w[2] * p[2][1]};
+      if (predicates::orient2d(p[0], p[1], c.data()) > 0 &&
+          predicates::orient2d(p[1], p[2], c.data()) > 0 &&
+          predicates::orient2d(p[2], p[0], c.data()) > 0) {
+        sampled = true;
         break;
       }
+    }
+    bool covered = !sampled;
+    for (const PlcFacet* m : members) {
+      if (covered) break;
+      covered = inside_polygon(plc, m->polygons[0], c, axis);
+    }
     outside[t] = covered ? 0 : 1;
   }
   // Group outside triangles across non-constraint edges; one hole point per group.
