@@ -64,39 +64,37 @@ void refuse_intersections(const plc::Plc& plc, const std::vector<plc::FacetTrian
 // Largest distance of a Steiner point from its segment's line or facet's plane, in doubles
 // (a report, not a decision).
 double largest_steiner_offset(const CdtMesh& mesh, const plc::Plc& plc) {
+  auto cross = [](const double* u, const double* w, double* c) {
+    c[0] = u[1] * w[2] - u[2] * w[1];
+    c[1] = u[2] * w[0] - u[0] * w[2];
+    c[2] = u[0] * w[1] - u[1] * w[0];
+  };
+  auto dot = [](const double* u, const double* w) { return u[0] * w[0] + u[1] * w[1] + u[2] * w[2]; };
   double worst = 0;
   for (std::size_t v = mesh.num_input_points(); v < mesh.num_points(); ++v) {
     const VertexId id = static_cast<VertexId>(v);
     const double* p = mesh.point(id);
-    double d = 0;
+    const double* a = nullptr;
+    double u[3], w[3], n[3], d = 0;
     if (mesh.kind(id) == PointKind::OnSegment) {
       const plc::Segment& s = plc.segments[static_cast<std::size_t>(mesh.owner(id))];
-      const double* a = plc.point(s.a);
-      const double* b = plc.point(s.b);
-      double u[3], w[3], c[3];
+      a = plc.point(s.a);
       for (int k = 0; k < 3; ++k) {
-        u[k] = b[k] - a[k];
+        u[k] = plc.point(s.b)[k] - a[k];
         w[k] = p[k] - a[k];
       }
-      c[0] = u[1] * w[2] - u[2] * w[1];
-      c[1] = u[2] * w[0] - u[0] * w[2];
-      c[2] = u[0] * w[1] - u[1] * w[0];
-      d = std::sqrt((c[0] * c[0] + c[1] * c[1] + c[2] * c[2]) / (u[0] * u[0] + u[1] * u[1] + u[2] * u[2]));
+      cross(u, w, n);  // |u x w| / |u|: the distance from the segment's line
+      d = std::sqrt(dot(n, n) / dot(u, u));
     } else if (mesh.kind(id) == PointKind::OnFacet) {
       const auto& tri = plc.facets[static_cast<std::size_t>(mesh.owner(id))].plane;
-      const double* a = plc.point(tri[0]);
-      const double* b = plc.point(tri[1]);
-      const double* c = plc.point(tri[2]);
-      double u[3], w[3], n[3];
+      a = plc.point(tri[0]);
       for (int k = 0; k < 3; ++k) {
-        u[k] = b[k] - a[k];
-        w[k] = c[k] - a[k];
+        u[k] = plc.point(tri[1])[k] - a[k];
+        w[k] = plc.point(tri[2])[k] - a[k];
       }
-      n[0] = u[1] * w[2] - u[2] * w[1];
-      n[1] = u[2] * w[0] - u[0] * w[2];
-      n[2] = u[0] * w[1] - u[1] * w[0];
-      const double len = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
-      d = std::fabs(n[0] * (p[0] - a[0]) + n[1] * (p[1] - a[1]) + n[2] * (p[2] - a[2])) / len;
+      cross(u, w, n);  // the plane's normal
+      const double q[3] = {p[0] - a[0], p[1] - a[1], p[2] - a[2]};
+      d = std::fabs(dot(n, q)) / std::sqrt(dot(n, n));
     }
     if (d > worst) worst = d;
   }

@@ -5,6 +5,7 @@
 #include <numeric>
 #include <utility>
 
+#include "plc/facet_triangles.h"
 #include "plc/plc_segments.h"
 #include "plc/projection.h"
 #include "plc/triangulate_2d.h"
@@ -74,26 +75,13 @@ bool inside_polygon(const Plc& plc, const std::vector<int>& poly, const Point2& 
 void add_opening_holes(const Plc& plc, const std::vector<const PlcFacet*>& members,
                        PlcFacet& merged) {
   const int axis = merged.drop_axis;
-  std::vector<int> verts;
-  for (const auto& poly : merged.polygons) verts.insert(verts.end(), poly.begin(), poly.end());
-  std::sort(verts.begin(), verts.end());
-  verts.erase(std::unique(verts.begin(), verts.end()), verts.end());
-  auto local = [&](int v) {
-    return static_cast<int>(std::lower_bound(verts.begin(), verts.end(), v) - verts.begin());
-  };
-  Graph2d graph;
-  for (int v : verts) {
-    const Point2 q = drop_axis(plc.point(v), axis);
-    graph.xy.insert(graph.xy.end(), q.begin(), q.end());
-  }
+  const FacetGraph g = facet_graph(plc, merged);  // merged has only its kept edges and points
+  const std::vector<int>& verts = g.verts;
+  const Graph2d& graph = g.graph;
   std::vector<std::pair<int, int>> constraint;
-  for (const auto& poly : merged.polygons) {
-    if (poly.size() != 2) continue;
-    graph.edges.push_back(local(poly[0]));
-    graph.edges.push_back(local(poly[1]));
-    constraint.emplace_back(std::min(local(poly[0]), local(poly[1])),
-                            std::max(local(poly[0]), local(poly[1])));
-  }
+  for (std::size_t e = 0; e + 1 < graph.edges.size(); e += 2)
+    constraint.emplace_back(std::min(graph.edges[e], graph.edges[e + 1]),
+                            std::max(graph.edges[e], graph.edges[e + 1]));
   std::sort(constraint.begin(), constraint.end());
   const std::vector<int> tris = triangulate_2d(graph);
   const std::size_t nt = tris.size() / 3;
