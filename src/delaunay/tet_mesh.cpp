@@ -1,5 +1,7 @@
 #include "delaunay/tet_mesh.h"
 
+#include <new>
+
 #include <algorithm>
 #include <array>
 #include <limits>
@@ -39,8 +41,12 @@ void TetMesh::allocate_chunk(std::size_t c) {
                 "the tetrahedralization needs more than " + std::to_string(kMaxTets) +
                     " tetrahedra, the limit of 32-bit face handles");
   }
-  if (!store_->chunk[c])
-    store_->chunk[c] = static_cast<Record*>(memory::allocate_huge(kChunk * sizeof(Record)));
+  if (store_->chunk[c]) return;
+  const std::size_t bytes = kChunk * sizeof(Record);
+  // Same alignment either way, so that free_huge releases both.
+  store_->chunk[c] = static_cast<Record*>(
+      store_->huge_pages ? memory::allocate_huge(bytes)
+                         : ::operator new(bytes, std::align_val_t{memory::kHugePageBytes}));
 }
 
 TetId TetMesh::new_tet() {
@@ -121,8 +127,10 @@ void TetMesh::relabel_vertices(const double* points, std::size_t num_points,
   num_points_ = num_points;
 }
 
-void TetMesh::reserve(std::size_t) {
-  // Nothing to do: the chunk table has a fixed size, chunks are allocated as tets are created.
+void TetMesh::reserve(std::size_t tets) {
+  // The chunk table has a fixed size and chunks are allocated as tets are created: only the
+  // huge-page hint depends on the expected size.
+  store_->huge_pages = tets >= kHugePagesFrom;
 }
 
 void TetMesh::release_below(std::size_t end) {

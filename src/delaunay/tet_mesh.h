@@ -163,7 +163,11 @@ class TetMesh {
   // After the concurrent inserters are done: their free lists join the store's, and fresh
   // slots continue after the last chunk any of them used.
   void end_concurrent(SlotCursor* cursors, std::size_t count);
+  // A size hint. Below kHugePagesFrom tets, chunks get no huge-page hint: a 2 MiB page would be
+  // most of a small mesh's memory (a PLC of a few hundred points), and there is no fault storm
+  // to save.
   void reserve(std::size_t tets);
+  static constexpr std::size_t kHugePagesFrom = std::size_t{1} << 16;
 
   // Frees the storage of every slot below `end` (whole chunks only). Those tets must never be
   // read again: export_tets(..., release=true) uses it to hand memory over to the output
@@ -196,6 +200,7 @@ class TetMesh {
     Record* chunk[kMaxChunks] = {};
     std::uint32_t fill[kMaxChunks] = {};  // slots handed out from the start of each chunk
     std::size_t slots = 0;                // slots are below this; fresh ones start here
+    bool huge_pages = true;               // reserve() of a small mesh turns the hint off
     ~Store();
   };
   Record* chunk(std::size_t c) const { return store_->chunk[c]; }
