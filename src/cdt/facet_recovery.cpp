@@ -202,7 +202,9 @@ bool Recovery::refine_missing_subface(int facet, int id) {
   }
   double centroid[3];
   for (int k = 0; k < 3; ++k) centroid[k] = (a[k] + b[k] + c[k]) / 3;
-  if (!inside && split_encroached(centroid)) return true;
+  // The centroid is not checked for encroachment: it lies inside the missing subface, and
+  // splitting the subsegments it encroaches instead cascades (pinion.off: 454 -> 1588 Steiner
+  // points when it was tried).
   const double* candidates[2] = {inside ? centre : centroid, centroid};
   for (const double* x : candidates) {
     unmark_facet_subfaces_near(facet, x, -1, -1);
