@@ -9,29 +9,13 @@
 #include <cmath>
 
 #include "exact_geometry.h"
+#include "exact_vector.h"
 
 namespace tetverify::exact {
 namespace {
 
 using Interval = CGAL::Interval_nt<>;
 using Rational = CGAL::Gmpq;
-
-template <class NT>
-struct Vec {
-  NT x, y, z;
-};
-template <class NT>
-Vec<NT> sub(const double* p, const double* q) {
-  return {NT(p[0]) - NT(q[0]), NT(p[1]) - NT(q[1]), NT(p[2]) - NT(q[2])};
-}
-template <class NT>
-Vec<NT> cross(const Vec<NT>& a, const Vec<NT>& b) {
-  return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
-}
-template <class NT>
-NT dot(const Vec<NT>& a, const Vec<NT>& b) {
-  return a.x * b.x + a.y * b.y + a.z * b.z;
-}
 
 // For tet (a, b, c, d) with u = b-a, v = c-a, w = d-a: the circumcentre is a + n / (2 det)
 // with n = |u|^2 (v x w) + |v|^2 (w x u) + |w|^2 (u x v), so R^2 = |n|^2 / (4 det^2).

@@ -10,6 +10,7 @@
 
 #include "plc/plc.h"
 #include "plc/projection.h"
+#include "unit_sphere_octahedron.h"
 
 namespace tetmesh::cdt::test {
 
@@ -99,35 +100,10 @@ namespace tetmesh::cdt::test {
 // pushed to a pseudo-random radius in [1 - bump, 1 + bump]. Radial pushing keeps it free of
 // self-intersections; its triangles are mostly not Delaunay, so recovery has work to do.
 inline plc::Plc bumpy_sphere(int levels, double bump, unsigned seed) {
-  std::vector<double> pts = {1, 0, 0, -1, 0, 0, 0, 1, 0, 0, -1, 0, 0, 0, 1, 0, 0, -1};
-  std::vector<std::array<int, 3>> tris = {{0, 2, 4}, {2, 1, 4}, {1, 3, 4}, {3, 0, 4},
-                                          {2, 0, 5}, {1, 2, 5}, {3, 1, 5}, {0, 3, 5}};
-  for (int l = 0; l < levels; ++l) {
-    std::map<std::pair<int, int>, int> mid;
-    auto middle = [&](int a, int b) {
-      const auto k = a < b ? std::make_pair(a, b) : std::make_pair(b, a);
-      auto it = mid.find(k);
-      if (it != mid.end()) return it->second;
-      const int id = static_cast<int>(pts.size() / 3);
-      double m[3], len = 0;
-      for (int c = 0; c < 3; ++c) {
-        m[c] = pts[3 * a + c] + pts[3 * b + c];
-        len += m[c] * m[c];
-      }
-      for (int c = 0; c < 3; ++c) pts.push_back(m[c] / std::sqrt(len));
-      mid.emplace(k, id);
-      return id;
-    };
-    std::vector<std::array<int, 3>> next;
-    for (const auto& t : tris) {
-      const int ab = middle(t[0], t[1]), bc = middle(t[1], t[2]), ca = middle(t[2], t[0]);
-      next.push_back({t[0], ab, ca});
-      next.push_back({ab, t[1], bc});
-      next.push_back({ca, bc, t[2]});
-      next.push_back({ab, bc, ca});
-    }
-    tris = next;
-  }
+  const SphereMesh sphere = unit_sphere_octahedron(levels);
+  std::vector<double> pts;
+  for (const auto& p : sphere.points) pts.insert(pts.end(), p.begin(), p.end());
+  const std::vector<std::array<int, 3>>& tris = sphere.triangles;
   unsigned state = seed * 2654435761u + 1;
   for (std::size_t v = 0; v < pts.size() / 3; ++v) {
     state = state * 1664525u + 1013904223u;

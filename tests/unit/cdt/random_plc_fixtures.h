@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "plc_properties.h"
+#include "unit_sphere_octahedron.h"
 #include "tetmesh/mesh_data.h"
 
 namespace tetmesh::test {
@@ -254,36 +255,9 @@ inline PlcCase thin_slab(Random& r, double t, int points) {
 // Star-shaped polyhedron: an octahedron subdivided `levels` times, vertices on the unit sphere
 // moved to radii in [1 - bump, 1 + bump]. Volume and areas from the facets themselves.
 inline PlcCase star_polyhedron(Random& r, int levels, double bump, int n) {
-  std::vector<std::array<double, 3>> pts = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0},
-                                            {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
-  std::vector<std::array<int, 3>> tris = {{0, 2, 4}, {2, 1, 4}, {1, 3, 4}, {3, 0, 4},
-                                          {2, 0, 5}, {1, 2, 5}, {3, 1, 5}, {0, 3, 5}};
-  for (int l = 0; l < levels; ++l) {
-    std::map<std::pair<int, int>, int> mid;
-    auto middle = [&](int a, int c) {
-      const auto key = std::make_pair(std::min(a, c), std::max(a, c));
-      auto it = mid.find(key);
-      if (it != mid.end()) return it->second;
-      std::array<double, 3> m;
-      double len = 0;
-      for (std::size_t k = 0; k < 3; ++k) {
-        m[k] = pts[static_cast<std::size_t>(a)][k] + pts[static_cast<std::size_t>(c)][k];
-        len += m[k] * m[k];
-      }
-      for (double& x : m) x /= std::sqrt(len);
-      pts.push_back(m);
-      return mid[key] = static_cast<int>(pts.size()) - 1;
-    };
-    std::vector<std::array<int, 3>> next;
-    for (const auto& t : tris) {
-      const int ab = middle(t[0], t[1]), bc = middle(t[1], t[2]), ca = middle(t[2], t[0]);
-      next.push_back({t[0], ab, ca});
-      next.push_back({ab, t[1], bc});
-      next.push_back({ca, bc, t[2]});
-      next.push_back({ab, bc, ca});
-    }
-    tris = next;
-  }
+  const cdt::test::SphereMesh sphere = cdt::test::unit_sphere_octahedron(levels);
+  const auto& pts = sphere.points;
+  const auto& tris = sphere.triangles;
   PlcBuilder b;
   for (auto& p : pts) {
     const double radius = r.uniform(1 - bump, 1 + bump);
