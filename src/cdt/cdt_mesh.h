@@ -19,6 +19,7 @@
 #include <array>
 #include <cstdint>
 #include <memory>
+#include <utility>
 #include <vector>
 
 #include "delaunay/tet_mesh.h"
@@ -32,6 +33,13 @@ using delaunay::VertexId;
 enum class PointKind : std::uint8_t { Input, OnSegment, OnFacet, InVolume };
 
 constexpr int kNoSubface = -1;
+
+// A key for the unordered edge a-b (the ghost vertex, -1, included).
+inline std::uint64_t edge_key(VertexId a, VertexId b) {
+  if (a > b) std::swap(a, b);
+  return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(a + 1)) << 32) |
+         static_cast<std::uint32_t>(b + 1);
+}
 
 enum class InsertStatus {
   Inserted,

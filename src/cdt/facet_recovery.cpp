@@ -82,27 +82,13 @@ plc::Graph2d Recovery::facet_graph(int facet, const std::vector<VertexId>& verts
 
 void Recovery::triangulate_facet(int facet) {
   const std::size_t f = static_cast<std::size_t>(facet);
-  const plc::PlcFacet& pf = plc_.facets[f];
   std::vector<VertexId> verts = facet_points_[f];
   for (int s : facet_segments_[f])
     for (VertexId v : chains_[static_cast<std::size_t>(s)]) verts.push_back(v);
   std::sort(verts.begin(), verts.end());
   verts.erase(std::unique(verts.begin(), verts.end()), verts.end());
 
-  std::vector<int> tris;
-  if (verts.size() == 3 && facet_segments_[f].size() == 3 && pf.holes.empty()) {
-    // A triangle with no Steiner point yet is its own triangulation (most facets of surface
-    // files): counterclockwise in the projection, as triangulate_2d returns them.
-    const plc::Point2 p0 = plc::drop_axis(mesh_.point(verts[0]), pf.drop_axis);
-    const plc::Point2 p1 = plc::drop_axis(mesh_.point(verts[1]), pf.drop_axis);
-    const plc::Point2 p2 = plc::drop_axis(mesh_.point(verts[2]), pf.drop_axis);
-    if (predicates::orient2d(p0.data(), p1.data(), p2.data()) > 0)
-      tris = {0, 1, 2};
-    else
-      tris = {0, 2, 1};
-  } else {
-    tris = plc::triangulate_2d(facet_graph(facet, verts));
-  }
+  const std::vector<int> tris = plc::triangulate_2d(facet_graph(facet, verts));
 
   // Keep the ids (and marks) of subfaces that survive; retire the others.
   std::map<Triple, int> old;

@@ -32,12 +32,6 @@ struct BoundaryFace {
   int face;   // its face on the cavity boundary
 };
 
-std::uint64_t edge_key(VertexId a, VertexId b) {
-  if (a > b) std::swap(a, b);
-  return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(a + 1)) << 32) |
-         static_cast<std::uint32_t>(b + 1);
-}
-
 }  // namespace
 
 InsertStatus CdtMesh::insert_vertex(VertexId v, TetId hint) {

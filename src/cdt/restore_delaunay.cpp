@@ -12,12 +12,6 @@ using delaunay::face_of;
 using delaunay::kFaceCorners;
 using delaunay::tet_of;
 
-std::uint64_t edge_key(VertexId a, VertexId b) {
-  if (a > b) std::swap(a, b);
-  return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(a)) << 32) |
-         static_cast<std::uint32_t>(b);
-}
-
 bool has(const VertexId* c, VertexId v) { return c[0] == v || c[1] == v || c[2] == v || c[3] == v; }
 
 class Flipper {

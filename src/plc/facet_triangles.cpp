@@ -39,12 +39,6 @@ std::vector<FacetTriangle> facet_triangles(const Plc& plc) {
   std::vector<FacetTriangle> out;
   for (std::size_t f = 0; f < plc.facets.size(); ++f) {
     const PlcFacet& facet = plc.facets[f];
-    // A lone triangle is its own triangulation (most facets of surface files): skip the CDT.
-    if (facet.polygons.size() == 1 && facet.polygons[0].size() == 3 && facet.holes.empty()) {
-      const auto& t = facet.polygons[0];
-      out.push_back(FacetTriangle{{t[0], t[1], t[2]}, static_cast<int>(f)});
-      continue;
-    }
     const FacetGraph g = facet_graph(plc, facet);
     const std::vector<int>& verts = g.verts;
     const Graph2d& graph = g.graph;

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "delaunay/spatial_sort.h"
+#include "predicates/predicates.h"
 #include "plc/triangulate_2d_constraints.h"
 #include "plc/triangulate_2d_delaunay.h"
 #include "plc/triangulate_2d_mesh.h"
@@ -57,10 +58,29 @@ std::vector<std::uint32_t> insertion_order(const std::vector<double>& xy) {
   return delaunay::brio_order(xyz.data(), n);
 }
 
+// A lone triangle bounded by its three edges (most facets of surface files, and every facet
+// of them until recovery puts Steiner points on it): its own triangulation, no mesh built.
+// Empty when the graph is anything else.
+std::vector<int> lone_triangle(const Graph2d& graph) {
+  if (graph.xy.size() != 6 || graph.edges.size() != 6 || !graph.holes.empty()) return {};
+  int seen[3] = {0, 0, 0};
+  for (std::size_t e = 0; e < 6; e += 2) {
+    const int a = graph.edges[e], b = graph.edges[e + 1];
+    seen[3 - a - b] += 1;  // the edge {a, b} of a triangle misses vertex 3 - a - b
+  }
+  if (seen[0] != 1 || seen[1] != 1 || seen[2] != 1) return {};
+  const double* p = graph.xy.data();
+  const double o = predicates::orient2d(p, p + 2, p + 4);
+  if (o == 0) return {};
+  return o > 0 ? std::vector<int>{0, 1, 2} : std::vector<int>{0, 2, 1};
+}
+
 }  // namespace
 
 std::vector<int> triangulate_2d(const Graph2d& graph) {
   check_graph(graph);
+  std::vector<int> lone = lone_triangle(graph);
+  if (!lone.empty()) return lone;
   const int n = static_cast<int>(graph.xy.size() / 2);
   cdt2d::TriMesh2d mesh(graph.xy.data(), n);
   if (!cdt2d::build_delaunay_2d(mesh, insertion_order(graph.xy))) return {};

@@ -535,5 +535,22 @@ TEST(Triangulate2d, HundredThousandPointsInCirclePolygon) {
   expect_valid_cdt(g, tris, sides, sides);  // no vertex lies on a side: they are the pieces
 }
 
+// The lone-triangle shortcut (a facet that is one triangle) must answer as the full path:
+// counterclockwise whatever the input order, empty when an edge is missing or the corners
+// are collinear.
+TEST(Triangulate2d, LoneTriangleShortcut) {
+  Graph2d cw;
+  cw.xy = {0, 0, 0, 1, 1, 0};  // clockwise
+  cw.edges = {0, 1, 1, 2, 2, 0};
+  EXPECT_EQ(triangulate_2d(cw), (std::vector<int>{0, 2, 1}));
+  Graph2d two_edges = cw;
+  two_edges.edges = {0, 1, 1, 2, 0, 1};  // a repeated edge, 2-0 missing: nothing enclosed
+  EXPECT_TRUE(triangulate_2d(two_edges).empty());
+  Graph2d flat;
+  flat.xy = {0, 0, 1, 1, 2, 2};
+  flat.edges = {0, 1, 1, 2, 2, 0};
+  EXPECT_TRUE(triangulate_2d(flat).empty());
+}
+
 }  // namespace
 }  // namespace tetmesh::plc
