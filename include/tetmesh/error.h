@@ -18,6 +18,7 @@ enum class ErrorKind {
   Input,           // a file or in-memory input is malformed (counts, indices, numbers)
   Infeasible,      // the input is well formed but cannot be meshed (e.g. intersecting facets)
   NotImplemented,  // the switch parses but its feature has not landed yet
+  Cancelled,       // a progress callback asked the run to stop
   Internal,        // a bug in tetmesh: an invariant broke
 };
 
@@ -34,7 +35,8 @@ class Error : public std::runtime_error {
 const char* to_string(ErrorKind kind);
 
 // Process exit code of the tetmesh CLI for an error of this kind (0 is success).
-//   1 usage, 2 io, 3 input, 4 infeasible, 5 not implemented, 6 verification failed, 70 internal
+//   1 usage, 2 io, 3 input, 4 infeasible, 5 not implemented, 6 verification failed,
+//   7 cancelled, 70 internal
 int exit_code(ErrorKind kind);
 constexpr int kExitVerificationFailed = 6;
 

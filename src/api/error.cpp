@@ -9,6 +9,7 @@ const char* to_string(ErrorKind kind) {
     case ErrorKind::Input: return "input";
     case ErrorKind::Infeasible: return "infeasible";
     case ErrorKind::NotImplemented: return "not implemented";
+    case ErrorKind::Cancelled: return "cancelled";
     case ErrorKind::Internal: return "internal";
   }
   return "unknown";
@@ -21,6 +22,7 @@ int exit_code(ErrorKind kind) {
     case ErrorKind::Input: return 3;
     case ErrorKind::Infeasible: return 4;
     case ErrorKind::NotImplemented: return 5;
+    case ErrorKind::Cancelled: return 7;
     case ErrorKind::Internal: return 70;
   }
   return 70;
