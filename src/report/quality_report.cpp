@@ -1,7 +1,8 @@
 #include "report/quality_report.h"
 
+#include "report/tet_quality.h"
+
 #include <algorithm>
-#include <cmath>
 #include <cstdio>
 #include <limits>
 
@@ -15,15 +16,6 @@ const std::array<double, 18> kDihedralBins = {0,  5,  10,  30,  40,  50,  60,  7
                                               90, 100, 110, 120, 130, 140, 150, 170, 175};
 
 namespace {
-
-using Vec = std::array<double, 3>;
-
-Vec sub(const double* a, const double* b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
-Vec cross(const Vec& a, const Vec& b) {
-  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
-}
-double dot(const Vec& a, const Vec& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
-double norm(const Vec& a) { return std::sqrt(dot(a, a)); }
 
 template <std::size_t N>
 void count_in(std::array<std::size_t, N>& hist, const std::array<double, N>& bins, double v) {
@@ -42,63 +34,17 @@ QualityStats quality_stats(const MeshData& mesh) {
   constexpr double kInf = std::numeric_limits<double>::infinity();
   s.min_volume = s.min_edge = s.min_dihedral = kInf;
   s.max_volume = s.max_edge = s.max_dihedral = -kInf;
-  // Edges as corner pairs; the dihedral angle at edge (i, j) is between faces opposite k and l.
-  constexpr int kEdges[6][4] = {{0, 1, 2, 3}, {0, 2, 1, 3}, {0, 3, 1, 2},
-                                {1, 2, 0, 3}, {1, 3, 0, 2}, {2, 3, 0, 1}};
   for (std::size_t t = 0; t < n; ++t) {
-    const int* c = &mesh.tets[t * mesh.corners_per_tet];
-    const double* p[4];
-    for (int k = 0; k < 4; ++k) p[k] = &mesh.points[3 * static_cast<std::size_t>(c[k])];
-    const Vec a = sub(p[1], p[0]), b = sub(p[2], p[0]), d = sub(p[3], p[0]);
-    const double six_v = dot(a, cross(b, d));
-    const double volume = std::fabs(six_v) / 6.0;
-    s.min_volume = std::min(s.min_volume, volume);
-    s.max_volume = std::max(s.max_volume, volume);
-
-    double shortest = kInf, longest = 0;
-    for (const auto& e : kEdges) {
-      double len = norm(sub(p[e[1]], p[e[0]]));
-      shortest = std::min(shortest, len);
-      longest = std::max(longest, len);
-    }
-    s.min_edge = std::min(s.min_edge, shortest);
-    s.max_edge = std::max(s.max_edge, longest);
-
-    // Face normals (outward or inward consistently; only angles between them matter).
-    Vec normal[4];
-    double area_sum = 0;
-    for (int k = 0; k < 4; ++k) {
-      const double* q0 = p[(k + 1) % 4];
-      const double* q1 = p[(k + 2) % 4];
-      const double* q2 = p[(k + 3) % 4];
-      Vec nk = cross(sub(q1, q0), sub(q2, q0));
-      // Orient away from the opposite corner.
-      if (dot(nk, sub(p[k], q0)) > 0) nk = {-nk[0], -nk[1], -nk[2]};
-      normal[k] = nk;
-      area_sum += norm(nk) / 2.0;
-    }
-    for (const auto& e : kEdges) {
-      const Vec& n1 = normal[e[2]];
-      const Vec& n2 = normal[e[3]];
-      double cosine = -dot(n1, n2) / (norm(n1) * norm(n2));
-      cosine = std::clamp(cosine, -1.0, 1.0);
-      double angle = std::acos(cosine) * 180.0 / M_PI;
-      if (!std::isfinite(angle)) angle = 0;
-      s.min_dihedral = std::min(s.min_dihedral, angle);
-      s.max_dihedral = std::max(s.max_dihedral, angle);
-      count_in(s.dihedral_histogram, kDihedralBins, angle);
-    }
-
-    // Circumradius: |a|^2 (b x d) + |b|^2 (d x a) + |d|^2 (a x b) over 2 * (6V).
-    Vec bd = cross(b, d), da = cross(d, a), ab = cross(a, b);
-    Vec num;
-    for (int k = 0; k < 3; ++k) num[k] = dot(a, a) * bd[k] + dot(b, b) * da[k] + dot(d, d) * ab[k];
-    const double radius = six_v != 0 ? norm(num) / (2.0 * std::fabs(six_v)) : kInf;
-    count_in(s.radius_edge_histogram, kRadiusEdgeBins, shortest > 0 ? radius / shortest : kInf);
-    // Inscribed sphere radius r = 3V / (total face area); aspect = longest edge / (2r).
-    const double inradius = area_sum > 0 ? 3.0 * volume / area_sum : 0;
-    count_in(s.aspect_ratio_histogram, kAspectRatioBins,
-             inradius > 0 ? longest / (2.0 * inradius) : kInf);
+    const TetQuality q = tet_quality(mesh, t);
+    s.min_volume = std::min(s.min_volume, q.volume);
+    s.max_volume = std::max(s.max_volume, q.volume);
+    s.min_edge = std::min(s.min_edge, q.shortest_edge);
+    s.max_edge = std::max(s.max_edge, q.longest_edge);
+    s.min_dihedral = std::min(s.min_dihedral, q.min_dihedral);
+    s.max_dihedral = std::max(s.max_dihedral, q.max_dihedral);
+    for (double angle : q.dihedrals) count_in(s.dihedral_histogram, kDihedralBins, angle);
+    count_in(s.radius_edge_histogram, kRadiusEdgeBins, q.radius_edge_ratio);
+    count_in(s.aspect_ratio_histogram, kAspectRatioBins, q.aspect_ratio);
   }
   return s;
 }
