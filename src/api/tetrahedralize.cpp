@@ -5,6 +5,7 @@
 #include "cdt/mesh_plc.h"
 #include "delaunay/mesh_point_set.h"
 #include "check/mesh_check.h"
+#include "report/progress.h"
 #include "report/quality_report.h"
 #include "tetmesh/error.h"
 
@@ -49,11 +50,13 @@ void run_self_check(const Options& options, const MeshData& out, const LogSink& 
 
 }  // namespace
 
-MeshData tetrahedralize(std::string_view switches, const MeshData& in, const LogSink& log) {
-  return tetrahedralize(parse_switches(switches), in, log);
+MeshData tetrahedralize(std::string_view switches, const MeshData& in, const LogSink& log,
+                        const ProgressCallback& progress) {
+  return tetrahedralize(parse_switches(switches), in, log, progress);
 }
 
-MeshData tetrahedralize(const Options& options, const MeshData& in, const LogSink& log) {
+MeshData tetrahedralize(const Options& options, const MeshData& in, const LogSink& log,
+                        const ProgressCallback& callback) {
   refuse_unimplemented(options);
   const LogSink sink = options.quiet ? LogSink{} : log;
   // -d answers with the intersecting triangles and no mesh, so nothing below applies.
@@ -62,8 +65,9 @@ MeshData tetrahedralize(const Options& options, const MeshData& in, const LogSin
       throw Error(ErrorKind::Usage, "-d checks the facets of a PLC: use it with -p (-pd)");
     return cdt::detect_intersections(options, in, sink);
   }
-  MeshData out = options.plc ? cdt::mesh_plc(options, in, sink)
-                             : delaunay::mesh_point_set(options, in, sink);
+  report::Progress progress(callback);
+  MeshData out = options.plc ? cdt::mesh_plc(options, in, sink, progress)
+                             : delaunay::mesh_point_set(options, in, sink, progress);
   if (options.check > 0) run_self_check(options, out, sink);
   if (options.verbose > 0 && sink) {
     sink("");

@@ -8,12 +8,14 @@ namespace tetmesh::cdt {
 using delaunay::kGhost;
 using delaunay::kNoFace;
 
-CdtMesh::CdtMesh(std::vector<double> points) : points_(std::move(points)) {
+CdtMesh::CdtMesh(std::vector<double> points, report::Progress* progress)
+    : points_(std::move(points)) {
   num_input_ = points_.size() / 3;
   kind_.assign(num_input_, PointKind::Input);
   owner_.assign(num_input_, -1);
   delaunay::BuildOptions build;
   build.threads = 1;  // the CDT then works on one thread; keep the start the same everywhere
+  build.progress = progress;
   delaunay::DelaunayResult dt = delaunay::build_delaunay(points_.data(), num_input_, build);
   for (std::size_t i = 0; i < dt.duplicate_of.size(); ++i)
     if (dt.duplicate_of[i] >= 0)

@@ -23,6 +23,7 @@
 #include <vector>
 
 #include "delaunay/tet_mesh.h"
+#include "report/progress.h"
 
 namespace tetmesh::cdt {
 
@@ -51,7 +52,8 @@ enum class InsertStatus {
 class CdtMesh {
  public:
   // The Delaunay tetrahedralization of `points` (3 doubles each, distinct, not all coplanar).
-  explicit CdtMesh(std::vector<double> points);
+  // `progress` (may be null) is told the points inserted and may cancel the build.
+  explicit CdtMesh(std::vector<double> points, report::Progress* progress = nullptr);
 
   delaunay::TetMesh& tets() { return *mesh_; }
   const delaunay::TetMesh& tets() const { return *mesh_; }

@@ -249,6 +249,7 @@ bool Recovery::recover_facets() {
   bool changed = false;
   for (std::size_t f = 0; f < plc_.facets.size(); ++f) {
     const int facet = static_cast<int>(f);
+    progress_.step(f);
     for (;;) {
       // The facet's own subsegments first: a subface can only appear once its edges have.
       bool split = false;
@@ -279,10 +280,13 @@ bool Recovery::recover_facets() {
 }
 
 void Recovery::run() {
-  recover_segments();
+  progress_.begin("segments", chains_.size());
+  recover_segments(true);
   // Each pass may split segments of facets already done; repeat until a pass changes nothing.
+  progress_.begin("facets", plc_.facets.size());
   while (recover_facets() || recover_segments()) {
   }
+  progress_.end();
   if (!protect_) {
     // The last pass changed nothing, so every subface is a face now: mark them all.
     protect_ = true;

@@ -115,7 +115,8 @@ std::string offset_text(double offset, const plc::Plc& plc) {
 
 }  // namespace
 
-MeshData mesh_plc(const Options& options, const MeshData& in, const LogSink& log) {
+MeshData mesh_plc(const Options& options, const MeshData& in, const LogSink& log,
+                  report::Progress& progress) {
   const bool talk = !options.quiet && static_cast<bool>(log);
   const Clock::time_point start = Clock::now();
   if (talk) log("Opening the PLC: checking facets and segments...");
@@ -128,17 +129,19 @@ MeshData mesh_plc(const Options& options, const MeshData& in, const LogSink& log
 
   if (talk) log("Delaunizing vertices...");
   Clock::time_point phase = Clock::now();
-  CdtMesh mesh(plc.points);
+  progress.begin("delaunay", plc.num_vertices());
+  CdtMesh mesh(plc.points, &progress);
   const double t_delaunay = seconds_since(phase);
 
   if (talk) log("Recovering segments and facets...");
   phase = Clock::now();
-  Recovery recovery(plc, mesh, options.max_steiner);
+  Recovery recovery(plc, mesh, options.max_steiner, &progress);
   recovery.run();
   const double t_recovery = seconds_since(phase);
 
   if (talk) log("Removing exterior tetrahedra and holes, assigning regions...");
   phase = Clock::now();
+  progress.begin("regions", 0);
   Domain domain = carve_domain(mesh, plc, recovery.subfaces(), options.region_attributes);
   ExtraPoints extra;
   if (options.insert_points && !in.add_points.empty()) {
@@ -158,7 +161,9 @@ MeshData mesh_plc(const Options& options, const MeshData& in, const LogSink& log
       log("Checking constrained Delaunay property: " + std::to_string(c.checked_faces) +
           " faces off the facets locally Delaunay: ok.");
   }
+  progress.begin("output", 0);
   MeshData out = output::build_plc_output(options, in, plc, mesh, recovery, domain);
+  progress.end();
   if (talk) {
     const RecoveryStats& s = recovery.stats();
     std::size_t facets_in = in.facets.size();

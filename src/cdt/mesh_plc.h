@@ -6,10 +6,13 @@
 
 #include "tetmesh/mesh_data.h"
 #include "tetmesh/options.h"
+#include "report/progress.h"
 #include "tetmesh/tetrahedralize.h"
 
 namespace tetmesh::cdt {
 
-MeshData mesh_plc(const Options& options, const MeshData& in, const LogSink& log);
+// `progress` gets the phases of tetrahedralize.h's ProgressCallback and may cancel the run.
+MeshData mesh_plc(const Options& options, const MeshData& in, const LogSink& log,
+                  report::Progress& progress);
 
 }  // namespace tetmesh::cdt

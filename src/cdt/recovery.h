@@ -31,6 +31,7 @@
 #include "cdt/cdt_mesh.h"
 #include "plc/plc.h"
 #include "plc/triangulate_2d.h"
+#include "report/progress.h"
 
 namespace tetmesh::cdt {
 
@@ -49,8 +50,10 @@ struct RecoveryStats {
 
 class Recovery {
  public:
-  // max_steiner < 0: the default budget.
-  Recovery(const plc::Plc& plc, CdtMesh& mesh, long max_steiner);
+  // max_steiner < 0: the default budget. `progress` (may be null) gets phases "segments" and
+  // "facets" and may cancel the run.
+  Recovery(const plc::Plc& plc, CdtMesh& mesh, long max_steiner,
+           report::Progress* progress = nullptr);
 
   void run();
 
@@ -63,7 +66,8 @@ class Recovery {
 
  private:
   // segment_recovery.cpp
-  bool recover_segments();  // true when it split anything
+  // True when it split anything; `report`: steps the "segments" phase.
+  bool recover_segments(bool report = false);
   void split_subsegment(int segment, std::size_t index);
   // facet_recovery.cpp
   void triangulate_facet(int facet);
@@ -86,6 +90,8 @@ class Recovery {
   const plc::Plc& plc_;
   CdtMesh& mesh_;
   std::size_t budget_;
+  report::Progress idle_progress_;
+  report::Progress& progress_;
   std::size_t steiner_ = 0;
   std::vector<std::vector<VertexId>> chains_;
   // Epoch (cdt_mesh.h) at which each subsegment / subface was last seen in the mesh; -1: never.

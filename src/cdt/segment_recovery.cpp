@@ -31,8 +31,9 @@ double split_fraction(const CdtMesh& mesh, VertexId a, VertexId b) {
 
 }  // namespace
 
-Recovery::Recovery(const plc::Plc& plc, CdtMesh& mesh, long max_steiner)
-    : plc_(plc), mesh_(mesh) {
+Recovery::Recovery(const plc::Plc& plc, CdtMesh& mesh, long max_steiner,
+                   report::Progress* progress)
+    : plc_(plc), mesh_(mesh), progress_(progress ? *progress : idle_progress_) {
   const std::size_t n = plc.num_vertices() + plc.segments.size();
   budget_ = max_steiner >= 0 ? static_cast<std::size_t>(max_steiner) : 50 * n + 100000;
   chains_.resize(plc.segments.size());
@@ -118,9 +119,10 @@ bool Recovery::subsegment_present(int segment, std::size_t i) {
   return true;
 }
 
-bool Recovery::recover_segments() {
+bool Recovery::recover_segments(bool report) {
   bool changed = false;
   for (std::size_t s = 0; s < chains_.size(); ++s) {
+    if (report) progress_.step(s);
     // A split adds one subsegment and moves on to re-check both halves.
     for (std::size_t i = 0; i + 1 < chains_[s].size();) {
       if (subsegment_present(static_cast<int>(s), i)) {

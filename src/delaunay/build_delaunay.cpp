@@ -176,10 +176,13 @@ DelaunayResult build_delaunay(const double* points, std::size_t n, const BuildOp
   }
   glue_all(mesh, tets, 5);
 
+  report::Progress idle;
+  report::Progress& progress = options.progress ? *options.progress : idle;
   if (!parallel) {
     Inserter inserter(mesh);
     TetId start = tets[0];
     for (std::size_t k = 4; k < n; ++k) {
+      progress.step(k);
       const InsertResult ins = inserter.insert(static_cast<VertexId>(k), start);
       if (ins.duplicate_of >= 0) {
         r.duplicate_of[order[k]] = static_cast<VertexId>(order[static_cast<std::size_t>(ins.duplicate_of)]);
@@ -228,6 +231,7 @@ DelaunayResult build_delaunay(const double* points, std::size_t n, const BuildOp
     sole.first_stamp = 2;
     Inserter inserter(mesh, sole);
     for (std::size_t k = 4; k < split_at; ++k) {
+      progress.step(k);
       const InsertResult ins = inserter.insert(static_cast<VertexId>(k), start);
       if (ins.duplicate_of >= 0) {
         dup[k] = ins.duplicate_of;
@@ -246,6 +250,7 @@ DelaunayResult build_delaunay(const double* points, std::size_t n, const BuildOp
   job.stamps = stamps.get();
   job.chunks_per_part = chunks_per_part;
   job.threads = thread_count(options);
+  job.progress = &progress;
   if (two_part_stamp_capacity(mesh, chunks_per_part) > capacity)
     job.chunks_per_part = 0;  // the first phase grew unexpectedly: every point is deferred
   TwoPartResult two = insert_two_parts(mesh, job, dup);
@@ -260,7 +265,10 @@ DelaunayResult build_delaunay(const double* points, std::size_t n, const BuildOp
     Inserter inserter(mesh, sole);
     TetId from = two.last;
     if (from < 0 || mesh.is_dead(from) || mesh.is_ghost(from)) from = any_live_real_tet(mesh);
-    for (VertexId k : two.deferred) {
+    const std::size_t first_deferred = n - two.deferred.size();
+    for (std::size_t i = 0; i < two.deferred.size(); ++i) {
+      progress.step(first_deferred + i);
+      const VertexId k = two.deferred[i];
       const InsertResult ins = inserter.insert(k, from);
       if (ins.duplicate_of >= 0) {
         dup[static_cast<std::size_t>(k)] = ins.duplicate_of;

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "delaunay/tet_mesh.h"
+#include "report/progress.h"
 
 namespace tetmesh::delaunay {
 
@@ -28,6 +29,8 @@ struct BuildOptions {
   // threads when there are; smaller ones on one thread in plain BRIO order. The result depends
   // on the input and this threshold only, never on the thread count.
   std::size_t parallel_min = 50000;
+  // Told how many points are in (phase "delaunay", begun by the caller); may cancel the build.
+  report::Progress* progress = nullptr;
 };
 
 // `points` (3 doubles each, finite) must outlive the result. Throws Error{Input} when there are

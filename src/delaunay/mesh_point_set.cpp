@@ -33,11 +33,16 @@ void check_points(const MeshData& in) {
 
 }  // namespace
 
-MeshData mesh_point_set(const Options& options, const MeshData& in, const LogSink& log) {
+MeshData mesh_point_set(const Options& options, const MeshData& in, const LogSink& log,
+                        report::Progress& progress) {
   const bool talk = !options.quiet && static_cast<bool>(log);
   check_points(in);
   if (talk) log("Delaunizing vertices...");
-  DelaunayResult dt = build_delaunay(in.points.data(), in.num_points());
+  progress.begin("delaunay", in.num_points());
+  BuildOptions build;
+  build.progress = &progress;
+  DelaunayResult dt = build_delaunay(in.points.data(), in.num_points(), build);
+  progress.begin("output", 0);
 
   std::size_t duplicates = 0;
   for (std::size_t i = 0; i < dt.duplicate_of.size(); ++i) {
@@ -72,6 +77,7 @@ MeshData mesh_point_set(const Options& options, const MeshData& in, const LogSin
 
   MeshData out = output::build_point_set_output(options, in, std::move(tets), std::move(neighbors),
                                                 hull_mask, dt.duplicate_of);
+  progress.end();
   if (talk) {
     const std::size_t faces = (4 * num_tets + hull_faces) / 2;
     // Euler's relation for a triangulated ball: V - E + F - T = 1.

@@ -4,6 +4,7 @@
 
 #include "tetmesh/mesh_data.h"
 #include "tetmesh/options.h"
+#include "report/progress.h"
 #include "tetmesh/tetrahedralize.h"
 
 namespace tetmesh::delaunay {
@@ -11,6 +12,8 @@ namespace tetmesh::delaunay {
 // Input: in.points (+ attributes, markers). Output: the Delaunay tetrahedralization with the
 // fields the switches select (see tetrahedralize.h). Throws Error{Input} for fewer than four
 // distinct points or all points coplanar.
-MeshData mesh_point_set(const Options& options, const MeshData& in, const LogSink& log);
+// `progress` gets the phases of tetrahedralize.h's ProgressCallback and may cancel the run.
+MeshData mesh_point_set(const Options& options, const MeshData& in, const LogSink& log,
+                  report::Progress& progress);
 
 }  // namespace tetmesh::delaunay

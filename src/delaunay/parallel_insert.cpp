@@ -1,6 +1,7 @@
 #include "delaunay/parallel_insert.h"
 
 #include <algorithm>
+#include <atomic>
 #include <exception>
 #include <memory>
 #include <thread>
@@ -48,11 +49,22 @@ TetId first_start(const TetMesh& mesh, const std::vector<VertexId>& todo, TetId 
   return -1;
 }
 
-void run_part(Part& pt, std::vector<VertexId>& duplicate_of) {
+// Inserts the part's points. `progress` (on the calling thread only) is told the points done,
+// `weight` per point of this part (2 while the other part runs alongside); a cancellation sets
+// `stop`, which both parts poll.
+void run_part(Part& pt, std::vector<VertexId>& duplicate_of, std::atomic<bool>& stop,
+              report::Progress* progress = nullptr, std::size_t done_before = 0,
+              std::size_t weight = 1) {
   try {
     pt.deferred.clear();
     TetId start = pt.start;
-    for (VertexId v : pt.todo) {
+    for (std::size_t i = 0; i < pt.todo.size(); ++i) {
+      if (progress) {
+        progress->note(done_before + weight * i);
+        if (progress->cancelled()) stop.store(true, std::memory_order_relaxed);
+      }
+      if (stop.load(std::memory_order_relaxed)) return;
+      const VertexId v = pt.todo[i];
       if (start < 0) {
         pt.deferred.push_back(v);
         continue;
@@ -106,6 +118,7 @@ TwoPartResult insert_two_parts(TetMesh& mesh, const TwoPartJob& job,
   bounds.push_back(job.end);
   std::vector<VertexId> carried;  // deferred in the last round, retried first in this one
   TetId seed = job.seed;
+  std::atomic<bool> stop{false};
   for (std::size_t r = 0; r + 1 < bounds.size(); ++r) {
     const std::uint8_t mask = static_cast<std::uint8_t>(1u << (r & 1));
     for (std::uint8_t k = 0; k < 2; ++k) {
@@ -119,16 +132,18 @@ TwoPartResult insert_two_parts(TetMesh& mesh, const TwoPartJob& job,
         if ((job.part[v] & mask) == me) pt.todo.push_back(static_cast<VertexId>(v));
       pt.start = first_start(mesh, pt.todo, seed, job.part, mask, me);
     }
+    const std::size_t done_before = std::min(bounds[r], job.end - carried.size());
     if (job.threads >= 2) {
-      std::thread other([&] { run_part(parts[1], duplicate_of); });
-      run_part(parts[0], duplicate_of);
+      std::thread other([&] { run_part(parts[1], duplicate_of, stop); });
+      run_part(parts[0], duplicate_of, stop, job.progress, done_before, 2);
       other.join();
     } else {
-      run_part(parts[0], duplicate_of);
-      run_part(parts[1], duplicate_of);
+      run_part(parts[0], duplicate_of, stop, job.progress, done_before);
+      run_part(parts[1], duplicate_of, stop, job.progress, done_before + parts[0].todo.size());
     }
     for (Part& pt : parts)
       if (pt.error) std::rethrow_exception(pt.error);
+    if (job.progress) job.progress->throw_if_cancelled();
     carried.resize(parts[0].deferred.size() + parts[1].deferred.size());
     std::merge(parts[0].deferred.begin(), parts[0].deferred.end(), parts[1].deferred.begin(),
                parts[1].deferred.end(), carried.begin());

@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "delaunay/tet_mesh.h"
+#include "report/progress.h"
 
 namespace tetmesh::delaunay {
 
@@ -34,6 +35,9 @@ struct TwoPartJob {
   std::uint32_t* stamps = nullptr;  // shared stamp array, entries below 2^30 or 0
   std::size_t chunks_per_part = 0;  // a part needing more defers the rest of its points
   unsigned threads = 2;             // 1: the parts one after the other (same result)
+  // Noted (never thrown) from the calling thread; a cancellation stops both parts and is
+  // thrown once they have joined.
+  report::Progress* progress = nullptr;
 };
 
 // Stamp array entries a job needs (for mesh.first_free_chunk() at the start).
