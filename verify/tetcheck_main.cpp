@@ -1,16 +1,20 @@
 // tetcheck — validates a tetrahedral mesh (TetGen files from any tool) with tetverify.
-//   tetcheck MESHBASE [--input X.node | --plc X.poly|.smesh|.off|.stl|.ply|.mesh] [--delaunay]
+//   tetcheck MESHBASE [--input X.node | --plc X.poly|.smesh|.off|.stl|.ply|.mesh|.msh] [--delaunay]
 //            [--cdt] [--regions] [--distinct-regions] [--bounds] [--quality Q] [--max-volume A]
 //            [--tolerance T] [--steiner-ulps N] [--no-merge] [--checks NAME,...]
 // Reads MESHBASE.node and MESHBASE.ele, and MESHBASE.face / .neigh / .vol when they exist; or
-// a Medit volume mesh MESHBASE.mesh (its Triangles become the listed faces with their refs).
+// a Medit volume mesh MESHBASE.mesh (its Triangles become the listed faces with their refs);
+// or a gmsh volume mesh MESHBASE.msh (its triangles likewise, when they cover the boundary).
 // Exit status: 0 every check passed, 1 a check failed, 2 bad usage or unreadable input.
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cstdlib>
 #include <exception>
 #include <fstream>
 #include <iostream>
+#include <map>
+#include <set>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -31,10 +35,11 @@ const char* const kUsage =
     "                [--timing] [--max-offenders N] [--tolerance T] [--steiner-ulps N]\n"
     "                [--no-merge] [--checks NAME,NAME...]\n"
     "  reads MESHBASE.node, MESHBASE.ele and, when present, MESHBASE.face, .neigh and .vol;\n"
-    "  or the Medit volume mesh MESHBASE.mesh\n"
+    "  or the Medit volume mesh MESHBASE.mesh, or the gmsh volume mesh MESHBASE.msh\n"
     "  --input X.node  the point set the mesh was made from (default: the mesh's own points)\n"
-    "  --plc X         the PLC the mesh was made from (.poly .smesh .off .stl .ply .mesh; X.var\n"
-    "                  beside it is read too): checks conformity, segments and face markers\n"
+    "  --plc X         the PLC the mesh was made from (.poly .smesh .off .stl .ply .mesh .msh;\n"
+    "                  X.var beside it is read too): checks conformity, segments and face\n"
+    "                  markers\n"
     "  --delaunay      also check that the mesh is the Delaunay tetrahedralization\n"
     "  --cdt           with --plc: faces on no facet are locally Delaunay (not after -q)\n"
     "  --regions       with --plc: one attribute per region, region points, holes empty\n"
@@ -75,7 +80,8 @@ void read_plc(const std::string& path, tetmesh::MeshData& plc) {
   else if (ends_with(path, ".stl")) tetmesh::io::read_stl(path, plc);
   else if (ends_with(path, ".ply")) tetmesh::io::read_ply(path, plc);
   else if (ends_with(path, ".mesh")) tetmesh::io::read_medit(path, plc);
-  else throw std::runtime_error(path + ": unknown PLC format (want .poly .smesh .off .stl .ply .mesh)");
+  else if (ends_with(path, ".msh")) tetmesh::io::read_msh(path, plc);
+  else throw std::runtime_error(path + ": unknown PLC format (want .poly .smesh .off .stl .ply .mesh .msh)");
   if (exists(stem + ".var")) tetmesh::io::read_var(stem + ".var", plc);
 }
 
@@ -88,6 +94,56 @@ void read_medit_mesh(const std::string& path, tetmesh::MeshData& mesh) {
         mesh.trifaces.insert(mesh.trifaces.end(), poly.begin(), poly.end());
         mesh.triface_markers.push_back(f < mesh.facet_markers.size() ? mesh.facet_markers[f] : 0);
       }
+  mesh.facets.clear();
+  mesh.facet_markers.clear();
+}
+
+// A gmsh volume mesh: its triangles become the listed faces when they include every boundary
+// face of the tets. gmsh writes all of them when every boundary surface is in a physical group
+// (or there are no groups); a partial set only says which groups were chosen, so it is
+// dropped with a note rather than failing the trifaces check.
+void read_gmsh_mesh(const std::string& path, tetmesh::MeshData& mesh) {
+  tetmesh::io::read_msh(path, mesh);
+  std::set<std::array<int, 3>> triangles;
+  auto key = [](int a, int b, int c) {
+    std::array<int, 3> k{a, b, c};
+    std::sort(k.begin(), k.end());
+    return k;
+  };
+  for (const tetmesh::Facet& f : mesh.facets)
+    for (const std::vector<int>& p : f.polygons)
+      if (p.size() == 3) triangles.insert(key(p[0], p[1], p[2]));
+  // Boundary faces: faces of exactly one tet (indices are checked later; skip bad ones here).
+  std::map<std::array<int, 3>, int> faces;
+  const int k = mesh.corners_per_tet;
+  const int np = static_cast<int>(mesh.num_points());
+  for (std::size_t t = 0; t < mesh.num_tets(); ++t) {
+    const int* c = &mesh.tets[t * k];
+    if (std::any_of(c, c + 4, [&](int v) { return v < 0 || v >= np; })) continue;
+    for (int skip = 0; skip < 4; ++skip) {
+      int v[3], n = 0;
+      for (int i = 0; i < 4; ++i)
+        if (i != skip) v[n++] = c[i];
+      ++faces[key(v[0], v[1], v[2])];
+    }
+  }
+  long long boundary = 0, covered = 0;
+  for (const auto& [face, count] : faces)
+    if (count == 1) {
+      ++boundary;
+      covered += triangles.count(face) ? 1 : 0;
+    }
+  if (covered == boundary) {
+    for (std::size_t f = 0; f < mesh.facets.size(); ++f)
+      for (const std::vector<int>& poly : mesh.facets[f].polygons)
+        if (poly.size() == 3) {
+          mesh.trifaces.insert(mesh.trifaces.end(), poly.begin(), poly.end());
+          mesh.triface_markers.push_back(mesh.facet_markers[f]);
+        }
+  } else if (!triangles.empty()) {
+    std::cerr << "tetcheck: note: " << path << ": its triangles cover " << covered << " of the "
+              << boundary << " boundary faces; they are not checked as the mesh's faces\n";
+  }
   mesh.facets.clear();
   mesh.facet_markers.clear();
 }
@@ -237,6 +293,8 @@ int main(int argc, char** argv) {
   try {
     if (ends_with(base, ".mesh")) {
       read_medit_mesh(base, mesh);
+    } else if (ends_with(base, ".msh")) {
+      read_gmsh_mesh(base, mesh);
     } else {
       std::vector<std::string> warnings;  // e.g. point numbers out of sequence (TetGen reads
       tetmesh::io::read_node(base + ".node", mesh, warnings);  // points in file order)

@@ -78,11 +78,17 @@ void parse_ply(std::string_view text, const std::string& name, MeshData& m);  //
 void parse_stl(std::string_view text, const std::string& name, MeshData& m);  // ascii + binary
 // Medit .mesh: Vertices, Triangles/Quadrilaterals (facets, refs as markers), Tetrahedra.
 void parse_medit(std::string_view text, const std::string& name, MeshData& m);
+// gmsh .msh 2.2 and 4.1, ascii or binary (docs/formats-gmsh-input.md): nodes become points
+// (numbered in file order; sparse gmsh tags are mapped), triangles and quadrangles facets with
+// their physical group as marker, 4- or 10-node tetrahedra tets with it as their attribute.
+// Other element types and sections are skipped. Binary positions are named by byte offset.
+void parse_msh(std::string_view text, const std::string& name, MeshData& m);
 
 void read_off(const std::string& path, MeshData& m);
 void read_ply(const std::string& path, MeshData& m);
 void read_stl(const std::string& path, MeshData& m);
 void read_medit(const std::string& path, MeshData& m);
+void read_msh(const std::string& path, MeshData& m);
 
 void write_medit(const std::string& path, const MeshData& m, const WriteOptions& w);   // -g
 void write_gid(const std::string& path, const MeshData& m, const WriteOptions& w);     // -G .msh

@@ -31,7 +31,7 @@ struct KnownExtension {
 constexpr KnownExtension kExtensions[] = {
     {".node", InputKind::Node}, {".poly", InputKind::Poly}, {".smesh", InputKind::Smesh},
     {".off", InputKind::Off},   {".ply", InputKind::Ply},   {".stl", InputKind::Stl},
-    {".mesh", InputKind::Medit}, {".ele", InputKind::Mesh},
+    {".mesh", InputKind::Medit}, {".msh", InputKind::Gmsh},   {".ele", InputKind::Mesh},
 };
 
 // Splits a known extension off `name`; returns false when it has none we know.
@@ -114,7 +114,7 @@ InputFiles resolve_files(const std::string& input_name, const Options& options) 
     } else {
       if (kind == InputKind::Node || kind == InputKind::Mesh)
         throw Error(ErrorKind::Usage, input_name +
-                                          ": -p needs a PLC (.poly .smesh .off .ply .stl .mesh)");
+                                          ": -p needs a PLC (.poly .smesh .off .ply .stl .mesh .msh)");
       f.main_path = input_name;
       require(f.main_path, "the input PLC");
     }

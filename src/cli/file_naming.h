@@ -2,7 +2,7 @@
 //
 //   tetmesh xxx.node         reads xxx.node                   writes xxx.1.*
 //   tetmesh -p xxx           reads xxx.poly, else xxx.smesh   writes xxx.1.*
-//   tetmesh -p xxx.off       (also .ply .stl .mesh .poly .smesh)
+//   tetmesh -p xxx.off       (also .ply .stl .mesh .msh .poly .smesh)
 //   tetmesh -r xxx.1         reads xxx.1.node/.ele (+ .face .edge .vol if present) writes xxx.2.*
 //   -i                       also reads xxx-a.node (xxx = input name without extension)
 //   -p ...                   also reads xxx.var when present
@@ -18,7 +18,7 @@
 
 namespace tetmesh::cli {
 
-enum class InputKind { Node, Poly, Smesh, Off, Ply, Stl, Medit, Mesh /* -r: .node + .ele */ };
+enum class InputKind { Node, Poly, Smesh, Off, Ply, Stl, Medit, Gmsh, Mesh /* -r: .node + .ele */ };
 
 struct InputFiles {
   InputKind kind = InputKind::Node;

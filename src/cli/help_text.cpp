@@ -5,7 +5,7 @@ namespace tetmesh::cli {
 std::string usage_text() {
   return "Usage: tetmesh [-pq__a__AriYMS__T__dzjo_fengGOJBNEFICQVvh] input_file\n"
          "  input_file: .node (Delaunay tetrahedralization), .poly .smesh .off .ply .stl .mesh\n"
-         "  (with -p), or a mesh base name (with -r).\n"
+         "  .msh (with -p), or a mesh base name (with -r).\n"
          "Run 'tetmesh -h' for the list of switches.\n";
 }
 
@@ -17,7 +17,8 @@ std::string version_text() {
 std::string help_text() {
   return usage_text() +
          "\nSwitches (numbers are glued to their switch, e.g. -pq1.414a0.1):\n"
-         "  -p   Tetrahedralizes a piecewise linear complex (.poly .smesh .off .ply .stl .mesh).\n"
+         "  -p   Tetrahedralizes a piecewise linear complex (.poly .smesh .off .ply .stl .mesh\n"
+         "       or .msh).\n"
          "  -q   Quality mesh generation; a minimum radius-edge ratio may follow (default 2.0).\n"
          "  -a   Applies a maximum tetrahedron volume constraint (a number, or region/.vol bounds).\n"
          "  -A   Assigns region attributes to tetrahedra (-AA: every region gets one).\n"

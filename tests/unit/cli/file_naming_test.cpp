@@ -68,7 +68,8 @@ TEST_F(FileNaming, PlcPrefersPolyThenSmesh) {
 
 TEST_F(FileNaming, SurfaceFormatsByExtension) {
   for (auto [name, kind] : {std::pair{"a.off", InputKind::Off}, {"a.ply", InputKind::Ply},
-                            {"a.stl", InputKind::Stl}, {"a.mesh", InputKind::Medit}}) {
+                            {"a.stl", InputKind::Stl}, {"a.mesh", InputKind::Medit},
+                            {"a.msh", InputKind::Gmsh}}) {
     touch(name);
     EXPECT_EQ(resolve_files(at(name), parse_switches("p")).kind, kind) << name;
   }

@@ -1,0 +1,15 @@
+#!/usr/bin/env bash
+# Regenerates the gmsh .msh files of this folder from the .geo files beside them with Debian's
+# gmsh (4.8.4); see README.md. The bad/ files are written by hand-editing copies (below).
+set -euo pipefail
+cd "$(dirname "$0")"
+g() { gmsh "$@" -v 0 >/dev/null; }
+g -3 box.geo -format msh22 -o box_v22.msh
+g -3 box.geo -format msh22 -bin -o box_v22_bin.msh
+g -3 box.geo -format msh41 -o box_v41.msh
+g -3 box.geo -format msh41 -bin -o box_v41_bin.msh
+g -2 sphere.geo -format msh41 -o sphere_surface_v41.msh
+g -2 sphere.geo -format msh22 -bin -o sphere_surface_v22_bin.msh
+g -3 two_boxes.geo -format msh41 -bin -o two_boxes_v41_bin.msh
+g -2 quad_box.geo -format msh41 -o quad_box_v41.msh
+g -3 -order 2 order2.geo -format msh41 -o order2_v41.msh

@@ -1,0 +1,66 @@
+// MshMesh — what a gmsh .msh reader keeps, gathered section by section and installed into a
+// MeshData at the end (both MSH versions share it).
+//
+// Nodes are numbered 0.. in file order; their gmsh tags (any positive 64-bit numbers, possibly
+// sparse) are looked up through a table built once all nodes are read. Triangles and
+// quadrangles become one-polygon facets with a marker, tetrahedra (4 or 10 nodes, one kind per
+// file) tets with one attribute. Problems are reported at the byte offset of the element or
+// node (MshCursor turns it into a line or byte position).
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <utility>
+#include <vector>
+
+#include "io/msh_cursor.h"
+#include "io/msh_element_types.h"
+#include "tetmesh/mesh_data.h"
+
+namespace tetmesh::io {
+
+class MshMesh {
+ public:
+  explicit MshMesh(const MshCursor& cursor) : cursor_(cursor) {}
+
+  // --- nodes ($Nodes) --------------------------------------------------------------------
+  bool have_nodes() const { return have_nodes_; }
+  void reserve_nodes(std::size_t n);
+  void add_node(std::uint64_t tag, double x, double y, double z, std::size_t offset);
+  // Builds the tag lookup; fails at the later of two nodes with one tag.
+  void finish_nodes();
+
+  // --- elements ($Elements) --------------------------------------------------------------
+  // `nodes` holds the element's node tags in gmsh order (3, 4, 4 or 10 of them, by `kind`).
+  void add_element(MshKeep kind, std::uint64_t element_tag, const std::uint64_t* nodes,
+                   int marker, std::size_t offset);
+  std::size_t num_facets() const { return facets_.size(); }
+  std::size_t num_tets() const { return tet_markers_.size(); }
+  // The markers of facets / tets [begin, end), for MSH 4.1 where they are known only once
+  // the $Entities section (which may come later) is read.
+  void set_facet_markers(std::size_t begin, std::size_t end, int marker);
+  void set_tet_markers(std::size_t begin, std::size_t end, int marker);
+
+  // Replaces the points, facets and tets of `m` (numbering 1, as gmsh's tags usually are).
+  void install(MeshData& m);
+
+ private:
+  int node_index(std::uint64_t tag, std::uint64_t element_tag, std::size_t offset) const;
+
+  const MshCursor& cursor_;
+  bool have_nodes_ = false;
+  std::vector<double> points_;
+  std::vector<std::uint64_t> tags_;
+  std::vector<std::size_t> node_offsets_;
+  // Tag lookup: dense (index by tag) when the tags are compact, else sorted (tag, node) pairs.
+  std::vector<int> dense_;
+  std::vector<std::pair<std::uint64_t, int>> sorted_;
+
+  std::vector<Facet> facets_;
+  std::vector<int> facet_markers_;
+  std::vector<int> tets_;
+  std::vector<int> tet_markers_;
+  int corners_per_tet_ = 0;
+};
+
+}  // namespace tetmesh::io
