@@ -2,7 +2,8 @@
 // orientation, face numbering and ghost vertex as tet_mesh.h says) plus what constraints need.
 //
 // Points. Input vertices come first (ids 0..n-1, never moved); Steiner points are appended,
-// each with its kind and owner (the PLC segment or facet it was put on). Coordinates are
+// each with its kind and owner (the PLC segment or facet it was put on; for a point added by
+// -i, its index in the -i list). Coordinates are
 // doubles: a Steiner point is the rounding of a point on its segment or facet, so it may sit
 // a few ulps off it. Every predicate is then evaluated exactly on those doubles, so the mesh is
 // always a valid tetrahedralization of the points it holds.

@@ -18,7 +18,7 @@ ExtraPoints insert_extra_points(CdtMesh& mesh, const Domain& domain, const std::
       inside.push_back(i);
   }
   for (std::size_t i : inside) {
-    const VertexId v = mesh.add_point(&xyz[i], PointKind::InVolume, -1);
+    const VertexId v = mesh.add_point(&xyz[i], PointKind::InVolume, static_cast<int>(i / 3));
     switch (mesh.insert_vertex(v)) {
       case InsertStatus::Inserted:
         ++r.inserted;

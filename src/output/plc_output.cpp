@@ -8,6 +8,7 @@
 #include "output/edges.h"
 #include "output/faces.h"
 #include "output/second_order.h"
+#include "output/steiner_attributes.h"
 
 namespace tetmesh::output {
 namespace {
@@ -84,6 +85,18 @@ MeshData build_plc_output(const Options& options, const MeshData& in, const plc:
         std::copy(in.point_attributes.begin() + static_cast<std::ptrdiff_t>(na) * from_input[o],
                   in.point_attributes.begin() + static_cast<std::ptrdiff_t>(na) * (from_input[o] + 1),
                   out.point_attributes.begin() + static_cast<std::ptrdiff_t>(na * o));
+    if (nv > ninput) {
+      std::vector<double> vertex_attributes(na * ninput);
+      for (std::size_t v = 0; v < ninput; ++v)
+        std::copy_n(in.point_attributes.begin() +
+                        static_cast<std::ptrdiff_t>(na * static_cast<std::size_t>(plc.input_of_vertex[v])),
+                    na, vertex_attributes.begin() + static_cast<std::ptrdiff_t>(na * v));
+      const std::vector<double> all = steiner_point_attributes(plc, mesh, in, na, vertex_attributes);
+      for (std::size_t v = ninput; v < nv; ++v)
+        if (new_id[v] >= 0)
+          std::copy_n(all.begin() + static_cast<std::ptrdiff_t>(na * v), na,
+                      out.point_attributes.begin() + static_cast<std::ptrdiff_t>(na) * new_id[v]);
+    }
   }
 
   const int region_columns = options.region_attributes > 0 ? 1 : 0;

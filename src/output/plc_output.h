@@ -12,7 +12,7 @@ namespace tetmesh::output {
 
 // Points: the PLC's vertices in vertex order (those no kept tet uses are dropped unless -J),
 // then the Steiner points the kept tets use, in insertion order; attributes copied for input
-// points, 0 for Steiner points. Markers as manual 4.1.1: a nonzero input marker, else the
+// points, interpolated for Steiner points (steiner_attributes.h). Markers as manual 4.1.1: a nonzero input marker, else the
 // nonzero marker of a facet the point lies on, else 1 on the boundary, else 0.
 // Tets: the kept tets (positive), with the region attribute under -A/-AA. Faces: every marked
 // face (domain boundary and internal facets) once, with its facet's marker — or 1 when the
