@@ -31,6 +31,8 @@ add_compile_options(-Wall -Wextra)
 file(GLOB_RECURSE TETMESH_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/*.cpp)
 list(FILTER TETMESH_CORE_SOURCES EXCLUDE REGEX "/src/cli/")
 add_library(tetmesh STATIC ${TETMESH_CORE_SOURCES})
+# Position-independent so the Python module (a shared object) can link the static library.
+set_target_properties(tetmesh PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(tetmesh PUBLIC ${CMAKE_SOURCE_DIR}/include PRIVATE ${CMAKE_SOURCE_DIR}/src)
 target_compile_definitions(tetmesh PUBLIC TETMESH_VERSION="${PROJECT_VERSION}")
 find_package(Threads REQUIRED)
@@ -57,6 +59,9 @@ if(TETMESH_VERIFY AND EXISTS ${CMAKE_SOURCE_DIR}/verify/CMakeLists.txt)
   target_link_libraries(tetmesh_cli_lib PUBLIC tetverify)
   target_compile_definitions(tetmesh_cli_lib PRIVATE TETMESH_HAVE_VERIFY)
 endif()
+
+# The Python module `import tetmesh` (python/), when Python 3 and pybind11 are found there.
+add_subdirectory(python)
 
 if(TETMESH_TESTS)
   enable_testing()

@@ -2,6 +2,7 @@
 #   tests/unit/<subject>/*_test.cpp   -> one GoogleTest binary `unit_<subject>`, core only
 #   tests/exact/<subject>/*_test.cpp  -> one binary `exact_<subject>`, may include CGAL (slow to compile)
 #   tests/cli/                        -> shell-driven tests of the built programs
+#   tests/python/test_*.py            -> pytest files of the Python module, one ctest entry each
 #   tests/fuzz/fuzz_<reader>.cpp      -> libFuzzer targets (TETMESH_FUZZ=ON, clang)
 find_package(GTest REQUIRED)
 include(GoogleTest)
@@ -48,6 +49,9 @@ if(NOT TETMESH_FUZZ)
     tetmesh_test_binaries(exact CGAL::CGAL)
   endif()
   add_subdirectory(cli)
+  if(NOT TETMESH_SANITIZE)  # the module is not built with sanitizers (python/CMakeLists.txt)
+    add_subdirectory(python)
+  endif()
   if(TETMESH_VERIFY)
     add_subdirectory(bench)
     add_subdirectory(differential)

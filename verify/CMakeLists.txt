@@ -9,6 +9,8 @@ target_include_directories(tetverify
   PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(tetverify PUBLIC tetmesh PRIVATE CGAL::CGAL)
+# The Python module links it into a shared object.
+set_target_properties(tetverify PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 add_executable(tetcheck ${CMAKE_CURRENT_SOURCE_DIR}/tetcheck_main.cpp)
 target_link_libraries(tetcheck PRIVATE tetverify)

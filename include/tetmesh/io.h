@@ -94,4 +94,21 @@ void write_medit(const std::string& path, const MeshData& m, const WriteOptions&
 void write_gid(const std::string& path, const MeshData& m, const WriteOptions& w);     // -G .msh
 void write_off(const std::string& path, const MeshData& m, const WriteOptions& w);     // -O
 
+// --- By file extension (case-insensitive) -----------------------------------------------
+enum class FileFormat {
+  Node, Poly, Smesh, Ele, Face, Edge, Neigh, Vol, Var, Off, Ply, Stl, Medit, Gid, Unknown
+};
+FileFormat format_of(const std::string& path);
+
+// Reads the file by its extension. A TetGen mesh part (.node .ele .face .edge .neigh .vol)
+// reads the whole mesh of that name: xxx.node, then each of xxx.ele, .face, .edge, .neigh,
+// .vol that exists. .poly .smesh .off .ply .stl .mesh read as read_poly ... read_medit.
+// Throws Error{Usage} for an extension it cannot read (.var, .msh, unknown), Error{Io/Input}
+// from the readers.
+MeshData read_by_extension(const std::string& path);
+
+// Writes `m` in the format of the extension: .node .ele .face .edge .neigh .vol .poly .smesh
+// .off .mesh (Medit) .msh (Gid). Throws Error{Usage} for one it cannot write.
+void write_by_extension(const std::string& path, const MeshData& m, const WriteOptions& w);
+
 }  // namespace tetmesh::io
