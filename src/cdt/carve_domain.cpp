@@ -6,6 +6,7 @@
 #include <utility>
 
 #include "delaunay/locate.h"
+#include "predicates/predicates.h"
 #include "tetmesh/error.h"
 
 namespace tetmesh::cdt {
@@ -40,6 +41,50 @@ void flood(const CdtMesh& mesh, TetId seed, int value, std::vector<int>& region)
 TetId locate_point(const CdtMesh& mesh, const double* p) {
   std::uint32_t rng = 12345u;
   return delaunay::locate(mesh.tets(), p, mesh.some_real_tet(), rng);
+}
+
+// The PLC facet whose subface holds p, or -1. `t` is a tet whose closure holds p; the walk
+// visits every tet whose closure holds p, across the faces that hold it (exact orient3d).
+int facet_holding(const CdtMesh& mesh, const std::vector<Subface>& subfaces, TetId t,
+                  const double* p) {
+  const delaunay::TetMesh& tm = mesh.tets();
+  if (tm.is_ghost(t)) return -1;  // p is outside the hull
+  std::vector<TetId> seen{t}, stack{t};
+  while (!stack.empty()) {
+    const TetId u = stack.back();
+    stack.pop_back();
+    const VertexId* c = tm.vertices(u);
+    for (int f = 0; f < 4; ++f) {
+      const int* k = delaunay::kFaceCorners[f];
+      if (predicates::orient3d(mesh.point(c[k[0]]), mesh.point(c[k[1]]), mesh.point(c[k[2]]), p) != 0)
+        continue;
+      const FaceHandle h = face_handle(u, f);
+      const int mark = mesh.face_mark(h);
+      if (mark != kNoSubface) return subfaces[static_cast<std::size_t>(mark)].facet;
+      const TetId n = tet_of(tm.neighbor(h));
+      if (tm.is_ghost(n) || std::find(seen.begin(), seen.end(), n) != seen.end()) continue;
+      seen.push_back(n);
+      stack.push_back(n);
+    }
+  }
+  return -1;
+}
+
+// A hole or region point on a facet does not say which side it means: refuse it, naming both.
+TetId locate_off_facets(const CdtMesh& mesh, const plc::Plc& plc,
+                        const std::vector<Subface>& subfaces, const double* p, const char* what,
+                        std::size_t index) {
+  const TetId t = locate_point(mesh, p);
+  const int facet = facet_holding(mesh, subfaces, t, p);
+  if (facet >= 0)
+    throw Error(ErrorKind::Input,
+                std::string(what) + " " + std::to_string(index + static_cast<std::size_t>(plc.first_number)) +
+                    " (" + std::to_string(p[0]) + ", " + std::to_string(p[1]) + ", " +
+                    std::to_string(p[2]) + ") lies on facet " +
+                    std::to_string(plc.facets[static_cast<std::size_t>(facet)].input_facet +
+                                   plc.first_number) +
+                    ", so it does not tell which side it means; move it off the facet");
+  return t;
 }
 
 // "the PLC encloses no volume": name an edge used by one subface only (an open surface).
@@ -88,7 +133,7 @@ Domain carve_domain(const CdtMesh& mesh, const plc::Plc& plc,
 
   Domain d;
   for (std::size_t h = 0; h + 2 < plc.holes.size(); h += 3) {
-    const TetId t = locate_point(mesh, &plc.holes[h]);
+    const TetId t = locate_off_facets(mesh, plc, subfaces, &plc.holes[h], "hole", h / 3);
     if (region[static_cast<std::size_t>(t)] == kUnset) {
       flood(mesh, t, kRemoved, region);
       ++d.holes_used;
@@ -104,7 +149,7 @@ Domain carve_domain(const CdtMesh& mesh, const plc::Plc& plc,
   d.attribute.assign(static_cast<std::size_t>(regions), 0.0);
   d.has_attribute.assign(static_cast<std::size_t>(regions), 0);
   for (std::size_t r = 0; r + 4 < plc.regions.size(); r += 5) {
-    const TetId t = locate_point(mesh, &plc.regions[r]);
+    const TetId t = locate_off_facets(mesh, plc, subfaces, &plc.regions[r], "region", r / 5);
     const int id = region[static_cast<std::size_t>(t)];
     if (id < 0) continue;  // a region point outside the domain marks nothing
     d.attribute[static_cast<std::size_t>(id)] = plc.regions[r + 3];
