@@ -12,6 +12,7 @@ target_link_libraries(tetverify PUBLIC tetmesh PRIVATE CGAL::CGAL)
 # The Python module links it into a shared object.
 set_target_properties(tetverify PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
+add_subdirectory(report)
 add_executable(tetcheck ${CMAKE_CURRENT_SOURCE_DIR}/tetcheck_main.cpp)
-target_link_libraries(tetcheck PRIVATE tetverify)
+target_link_libraries(tetcheck PRIVATE tetverify tetreport)
 add_subdirectory(tetdiff)

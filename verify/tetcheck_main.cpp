@@ -2,6 +2,7 @@
 //   tetcheck MESHBASE [--input X.node | --plc X.poly|.smesh|.off|.stl|.ply|.mesh|.msh] [--delaunay]
 //            [--cdt] [--regions] [--distinct-regions] [--bounds] [--quality Q] [--max-volume A]
 //            [--tolerance T] [--steiner-ulps N] [--no-merge] [--checks NAME,...]
+//            [--html REPORT.html [--cut AXIS[=POS]]]
 // Reads MESHBASE.node and MESHBASE.ele, and MESHBASE.face / .neigh / .vol when they exist; or
 // a Medit volume mesh MESHBASE.mesh (its Triangles become the listed faces with their refs);
 // or a gmsh volume mesh MESHBASE.msh (its triangles likewise, when they cover the boundary).
@@ -19,6 +20,7 @@
 #include <string>
 #include <vector>
 
+#include "html_report.h"
 #include "tetmesh/error.h"
 #include "tetmesh/io.h"
 #include "tetverify/verify_mesh.h"
@@ -33,7 +35,7 @@ const char* const kUsage =
     "usage: tetcheck MESHBASE [--input X.node | --plc X.poly] [--delaunay | --cdt] [--regions]\n"
     "                [--distinct-regions] [--bounds] [--quality Q] [--max-volume A] [--json]\n"
     "                [--timing] [--max-offenders N] [--tolerance T] [--steiner-ulps N]\n"
-    "                [--no-merge] [--checks NAME,NAME...]\n"
+    "                [--no-merge] [--checks NAME,NAME...] [--html FILE [--cut AXIS[=POS]]]\n"
     "  reads MESHBASE.node, MESHBASE.ele and, when present, MESHBASE.face, .neigh and .vol;\n"
     "  or the Medit volume mesh MESHBASE.mesh, or the gmsh volume mesh MESHBASE.msh\n"
     "  --input X.node  the point set the mesh was made from (default: the mesh's own points)\n"
@@ -63,6 +65,10 @@ const char* const kUsage =
     "  --json          print the results as JSON\n"
     "  --max-offenders N  offending items listed per check (default 10)\n"
     "  --timing        print the time spent reading and in each check to stderr\n"
+    "  --html FILE     also write a self-contained HTML report: verdict, checks with their\n"
+    "                  culprits, quality histograms and a planar cut through the mesh\n"
+    "  --cut AXIS[=POS]  with --html: cut normal to x, y or z, at POS (default: through the\n"
+    "                  first culprit or the box centre, normal to the box's thinnest side)\n"
     "exit status: 0 all checks pass, 1 a check fails, 2 bad usage or unreadable input\n";
 
 bool exists(const std::string& path) { return std::ifstream(path).good(); }
@@ -208,6 +214,22 @@ std::string select_checks(const std::string& list, tetverify::VerifyRequest& req
   return "";
 }
 
+// The command as typed, for the report (arguments with spaces or quotes single-quoted).
+std::string command_line(int argc, char** argv) {
+  std::string s;
+  for (int i = 0; i < argc; ++i) {
+    std::string a = i == 0 ? "tetcheck" : argv[i];
+    bool plain = !a.empty() && a.find_first_of(" \t'\"\\$`") == std::string::npos;
+    if (!plain) {
+      std::string q = "'";
+      for (char c : a) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+      a = q + "'";
+    }
+    s += (i ? " " : "") + a;
+  }
+  return s;
+}
+
 int usage_error(const std::string& why) {
   std::cerr << "tetcheck: " << why << "\n" << kUsage;
   return kExitUnreadable;
@@ -216,7 +238,9 @@ int usage_error(const std::string& why) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string base, input_path, plc_path, checks;
+  std::string base, input_path, plc_path, checks, html_path;
+  tetreport::CutPlane cut;
+  bool cut_axis_given = false, cut_position_given = false;
   bool checks_given = false;
   bool json = false, timing = false;
   tetverify::VerifyRequest req;
@@ -230,6 +254,16 @@ int main(int argc, char** argv) {
       json = true;
     } else if (a == "--timing") {
       timing = true;
+    } else if (a == "--html") {
+      const char* v = value();
+      if (!v) return usage_error("--html needs a file");
+      html_path = v;
+    } else if (a == "--cut") {
+      const char* v = value();
+      if (!v) return usage_error("--cut needs an axis, e.g. --cut z or --cut z=0.5");
+      std::string why = tetreport::parse_cut(v, &cut, &cut_position_given);
+      if (!why.empty()) return usage_error(why);
+      cut_axis_given = true;
     } else if (a == "--delaunay") {
       req.delaunay = true;
     } else if (a == "--cdt") {
@@ -287,15 +321,22 @@ int main(int argc, char** argv) {
   if ((req.cdt || req.regions) && plc_path.empty())
     return usage_error("--cdt and --regions need --plc");
   if (req.tolerance > 0 && plc_path.empty()) return usage_error("--tolerance needs --plc");
+  if (cut_axis_given && html_path.empty()) return usage_error("--cut needs --html");
 
   tetmesh::MeshData mesh, input;
+  std::vector<std::string> files;  // for the report
   auto start = std::chrono::steady_clock::now();
   try {
     if (ends_with(base, ".mesh")) {
       read_medit_mesh(base, mesh);
+      files.push_back(base);
     } else if (ends_with(base, ".msh")) {
       read_gmsh_mesh(base, mesh);
+      files.push_back(base);
     } else {
+      files = {base + ".node", base + ".ele"};
+      for (const char* ext : {".face", ".neigh", ".vol"})
+        if (exists(base + ext)) files.push_back(base + ext);
       std::vector<std::string> warnings;  // e.g. point numbers out of sequence (TetGen reads
       tetmesh::io::read_node(base + ".node", mesh, warnings);  // points in file order)
       for (const std::string& w : warnings) std::cerr << "tetcheck: warning: " << w << "\n";
@@ -304,18 +345,27 @@ int main(int argc, char** argv) {
       if (exists(base + ".neigh")) tetmesh::io::read_neigh(base + ".neigh", mesh);
       if (exists(base + ".vol")) tetmesh::io::read_vol(base + ".vol", mesh);
     }
-    if (!input_path.empty()) tetmesh::io::read_node(input_path, input);
-    if (!plc_path.empty()) read_plc(plc_path, input);
+    if (!input_path.empty()) tetmesh::io::read_node(input_path, input), files.push_back(input_path);
+    if (!plc_path.empty()) read_plc(plc_path, input), files.push_back(plc_path);
   } catch (const std::exception& e) {
     std::cerr << "tetcheck: cannot read the mesh: " << e.what() << "\n";
     return kExitUnreadable;
   }
 
+  // Opened before the checks run, so an unwritable path fails before a long verification.
+  std::ofstream html_out;
+  if (!html_path.empty()) {
+    html_out.open(html_path, std::ios::binary);
+    if (!html_out) {
+      std::cerr << "tetcheck: cannot write the report " << html_path << "\n";
+      return kExitUnreadable;
+    }
+  }
   auto read = std::chrono::steady_clock::now();
   std::vector<tetverify::CheckResult> results =
       tetverify::verify_mesh(mesh, input_path.empty() && plc_path.empty() ? nullptr : &input, req);
+  auto done = std::chrono::steady_clock::now();
   if (timing) {
-    auto done = std::chrono::steady_clock::now();
     std::cerr << "tetcheck: read " << std::chrono::duration<double>(read - start).count()
               << " s, checks " << std::chrono::duration<double>(done - read).count() << " s\n";
     for (const tetverify::CheckResult& r : results)
@@ -325,5 +375,31 @@ int main(int argc, char** argv) {
     std::cout << tetverify::to_json(results, mesh.first_number);
   else
     std::cout << tetverify::to_text(results, mesh.first_number);
+  if (!html_path.empty()) {
+    tetreport::ReportInput report;
+    report.mesh = &mesh;
+    report.results = &results;
+    report.mesh_name = base;
+    report.files = files;
+    report.input = !plc_path.empty()     ? "the PLC " + plc_path
+                   : !input_path.empty() ? "the point set " + input_path
+                                         : "the mesh's own points as the input point set";
+    report.command_line = command_line(argc, argv);
+    report.read_seconds = std::chrono::duration<double>(read - start).count();
+    report.check_seconds = std::chrono::duration<double>(done - read).count();
+    report.cut = cut;
+    report.cut_axis_given = cut_axis_given;
+    report.cut_position_given = cut_position_given;
+    html_out << tetreport::html_report(report);
+    html_out.close();
+    if (timing)
+      std::cerr << "tetcheck: html report "
+                << std::chrono::duration<double>(std::chrono::steady_clock::now() - done).count()
+                << " s\n";
+    if (!html_out) {
+      std::cerr << "tetcheck: cannot write the report " << html_path << "\n";
+      return kExitUnreadable;
+    }
+  }
   return tetverify::all_passed(results) ? kExitPassed : kExitFailed;
 }
