@@ -1,9 +1,8 @@
 // Parser for TetGen 1.4 switch strings (manual section 3.2).
 #include <algorithm>
 #include <cctype>
-#include <cerrno>
+#include <charconv>
 #include <cmath>
-#include <cstdlib>
 #include <string>
 
 #include "tetmesh/error.h"
@@ -52,11 +51,14 @@ bool read_number(std::string_view s, std::size_t& pos, double& value) {
       fail(s, pos, "numbers after switches cannot be signed");
     return false;
   }
-  std::string text(s.substr(start, len));
-  errno = 0;
-  char* end = nullptr;
-  value = std::strtod(text.c_str(), &end);
-  if (errno == ERANGE || !std::isfinite(value)) fail(s, pos, "number " + text + " is out of range");
+  const std::string_view text = s.substr(start, len);
+  // from_chars, not strtod: strtod reads "1.5" as 1 under a locale whose decimal point is ','
+  // (setlocale is process-wide, so a host program's locale would change our switches).
+  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
+  if (ec == std::errc::result_out_of_range || !std::isfinite(value))
+    fail(s, pos, "number " + std::string(text) + " is out of range");
+  if (ec != std::errc() || end != text.data() + text.size())
+    fail(s, pos, "number " + std::string(text) + " cannot be read");
   pos += len;
   return true;
 }

@@ -12,6 +12,7 @@
 #include "cdt/insert_extra_points.h"
 #include "cdt/recovery.h"
 #include "cdt/restore_delaunay.h"
+#include "io/c_number.h"
 #include "output/plc_output.h"
 #include "plc/facet_triangles.h"
 #include "plc/intersections.h"
@@ -107,10 +108,8 @@ std::string offset_text(double offset, const plc::Plc& plc) {
   double largest = 0;
   for (double c : plc.points) largest = std::max(largest, std::fabs(c));
   const double ulp = std::nextafter(largest, INFINITY) - largest;
-  char text[96];
-  std::snprintf(text, sizeof text, "%.3g (%.3g ulp of %.3g)", offset, ulp > 0 ? offset / ulp : 0.0,
-                largest);
-  return text;
+  return io::c_number(offset, 'g', 3) + " (" + io::c_number(ulp > 0 ? offset / ulp : 0.0, 'g', 3) +
+         " ulp of " + io::c_number(largest, 'g', 3) + ")";
 }
 
 }  // namespace
@@ -198,9 +197,10 @@ MeshData mesh_plc(const Options& options, const MeshData& in, const LogSink& log
           offset_text(largest_steiner_offset(mesh, plc), plc));
       log("  Regions: " + std::to_string(domain.attribute.size()) +
           ", hole points used: " + std::to_string(domain.holes_used));
-      log("  Time: PLC checks " + std::to_string(t_plc) + " s, Delaunay " +
-          std::to_string(t_delaunay) + " s, recovery " + std::to_string(t_recovery) +
-          " s, carving " + std::to_string(t_carve) + " s");
+      // Not std::to_string(double): that is "%f" in the program's locale.
+      const auto seconds = [](double t) { return io::c_number(t, 'f', 6); };
+      log("  Time: PLC checks " + seconds(t_plc) + " s, Delaunay " + seconds(t_delaunay) +
+          " s, recovery " + seconds(t_recovery) + " s, carving " + seconds(t_carve) + " s");
     }
   }
   return out;

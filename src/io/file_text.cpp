@@ -31,7 +31,9 @@ void FileText::allocate(std::size_t capacity) {
 
 FileText::FileText(const std::string& path) : data_(nullptr, Release{}) {
   std::unique_ptr<std::FILE, int (*)(std::FILE*)> f(std::fopen(path.c_str(), "rb"), &std::fclose);
-  if (!f) throw Error(ErrorKind::Io, path + ": cannot open: " + std::strerror(errno));
+  // generic_category().message is strerror without its shared buffer (safe on any thread).
+  if (!f)
+    throw Error(ErrorKind::Io, path + ": cannot open: " + std::generic_category().message(errno));
   // The size from the file system, not fseek/ftell: those report nonsense for directories
   // (ext4 gives ~2^63), and a pipe has none (0: the buffer grows instead).
   std::error_code size_error;
@@ -45,7 +47,7 @@ FileText::FileText(const std::string& path) : data_(nullptr, Release{}) {
     allocate(2 * capacity_);
   }
   if (std::ferror(f.get()))
-    throw Error(ErrorKind::Io, path + ": read failed: " + std::strerror(errno));
+    throw Error(ErrorKind::Io, path + ": read failed: " + std::generic_category().message(errno));
 }
 
 }  // namespace tetmesh::io::detail

@@ -1,7 +1,9 @@
 #include "io/text_writer.h"
 
+#include <cerrno>
 #include <charconv>
 #include <cstring>
+#include <system_error>
 
 #include "tetmesh/error.h"
 
@@ -21,7 +23,10 @@ std::string footer(const std::string& command_line) {
 
 std::ofstream open_for_writing(const std::string& path) {
   std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  if (!out) throw Error(ErrorKind::Io, path + ": cannot open for writing: " + std::strerror(errno));
+  // generic_category().message is strerror without its shared buffer (safe on any thread).
+  if (!out)
+    throw Error(ErrorKind::Io,
+                path + ": cannot open for writing: " + std::generic_category().message(errno));
   return out;
 }
 

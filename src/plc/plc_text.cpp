@@ -1,7 +1,8 @@
 #include "plc/plc_text.h"
 
-#include <cstdio>
 #include <cstdlib>
+
+#include "io/c_number.h"
 
 namespace tetmesh::plc {
 
@@ -15,9 +16,7 @@ std::string polygon_name(int facet, int polygon, int first_number) {
 
 std::string short_number(double x) {
   if (x == 0) return "0";
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.1e", x);  // "3.2e-03", "1.0e-08"
-  std::string text(buffer);
+  std::string text = io::c_number(x, 'e', 1);  // "3.2e-03", "1.0e-08", in any locale
   std::size_t e = text.find('e');
   if (e == std::string::npos) return text;  // inf, nan
   std::string mantissa = text.substr(0, e);

@@ -6,6 +6,8 @@
 #include <cstdio>
 #include <limits>
 
+#include "io/c_number.h"
+
 namespace tetmesh::report {
 
 const std::array<double, 12> kRadiusEdgeBins = {0,   0.707, 1,   1.1, 1.2, 1.4,
@@ -51,23 +53,18 @@ QualityStats quality_stats(const MeshData& mesh) {
 
 namespace {
 
-std::string fmt(const char* format, double a, double b) {
-  char buf[160];
-  std::snprintf(buf, sizeof buf, format, a, b);
-  return buf;
-}
+// "%g" in the C locale, whatever the program's locale (io/c_number.h).
+std::string g(double x, int width = 0) { return io::c_number(x, 'g', 6, width); }
 
 // Label of bin i: "< hi" for a first bin starting at 0 (unless `closed_top`, the dihedral
 // case, where bins read "lo - hi" up to 180), "lo - hi" in the middle, "lo -" for an open top.
 template <std::size_t N>
 std::string bin_label(const std::array<double, N>& bins, std::size_t i, bool closed_top) {
-  char buf[64];
   const bool last = i + 1 == N;
-  if (last && closed_top) std::snprintf(buf, sizeof buf, "%g - 180", bins[i]);
-  else if (last) std::snprintf(buf, sizeof buf, "%g -", bins[i]);
-  else if (bins[i] == 0 && !closed_top) std::snprintf(buf, sizeof buf, "< %g", bins[i + 1]);
-  else std::snprintf(buf, sizeof buf, "%g - %g", bins[i], bins[i + 1]);
-  return buf;
+  if (last && closed_top) return g(bins[i]) + " - 180";
+  if (last) return g(bins[i]) + " -";
+  if (bins[i] == 0 && !closed_top) return "< " + g(bins[i + 1]);
+  return g(bins[i]) + " - " + g(bins[i + 1]);
 }
 
 // Two columns, as TetGen prints its histograms.
@@ -99,10 +96,12 @@ std::vector<std::string> quality_report_lines(const QualityStats& s) {
     out.push_back("  (no tetrahedra)");
     return out;
   }
-  out.push_back(fmt("  Smallest volume: %14.6g   |  Largest volume: %14.6g", s.min_volume, s.max_volume));
-  out.push_back(fmt("  Shortest edge:   %14.6g   |  Longest edge:   %14.6g", s.min_edge, s.max_edge));
-  out.push_back(fmt("  Smallest dihedral: %12.6g   |  Largest dihedral: %12.6g", s.min_dihedral,
-                    s.max_dihedral));
+  out.push_back("  Smallest volume: " + g(s.min_volume, 14) + "   |  Largest volume: " +
+                g(s.max_volume, 14));
+  out.push_back("  Shortest edge:   " + g(s.min_edge, 14) + "   |  Longest edge:   " +
+                g(s.max_edge, 14));
+  out.push_back("  Smallest dihedral: " + g(s.min_dihedral, 12) + "   |  Largest dihedral: " +
+                g(s.max_dihedral, 12));
   out.push_back("");
   out.push_back("  Radius-edge ratio histogram:");
   histogram(out, s.radius_edge_histogram, kRadiusEdgeBins, false, "");
