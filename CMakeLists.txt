@@ -10,6 +10,7 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+include(GNUInstallDirs)
 
 option(TETMESH_TESTS "Build the test suite" ON)
 option(TETMESH_VERIFY "Build the CGAL-based verification layer" ON)
@@ -30,17 +31,22 @@ add_compile_options(-Wall -Wextra)
 # The core library: every .cpp under src/ except the command-line programs.
 file(GLOB_RECURSE TETMESH_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/*.cpp)
 list(FILTER TETMESH_CORE_SOURCES EXCLUDE REGEX "/src/cli/")
-add_library(tetmesh STATIC ${TETMESH_CORE_SOURCES})
+# Static unless -DBUILD_SHARED_LIBS=ON.
+add_library(tetmesh ${TETMESH_CORE_SOURCES})
 # Position-independent so the Python module (a shared object) can link the static library.
 set_target_properties(tetmesh PROPERTIES POSITION_INDEPENDENT_CODE ON)
-target_include_directories(tetmesh PUBLIC ${CMAKE_SOURCE_DIR}/include PRIVATE ${CMAKE_SOURCE_DIR}/src)
+target_include_directories(tetmesh
+  PUBLIC $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
+  PRIVATE ${CMAKE_SOURCE_DIR}/src)
 target_compile_definitions(tetmesh PUBLIC TETMESH_VERSION="${PROJECT_VERSION}")
 find_package(Threads REQUIRED)
 target_link_libraries(tetmesh PUBLIC Threads::Threads)
 
 # TetGen-compatible API: `#include "tetgen.h"` resolves to our compat header.
 add_library(tetmesh_compat INTERFACE)
-target_include_directories(tetmesh_compat INTERFACE ${CMAKE_SOURCE_DIR}/include/tetmesh/compat)
+target_include_directories(tetmesh_compat INTERFACE
+  $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}/include/tetmesh/compat>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/tetmesh/compat>)
 target_link_libraries(tetmesh_compat INTERFACE tetmesh)
 
 # The command line: its logic (file naming, reading, writing) is a library so tests can use it.
@@ -67,3 +73,7 @@ if(TETMESH_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
+
+# Installation (headers, libtetmesh, programs, CMake package) and the Debian package.
+include(cmake/install.cmake)
+include(cmake/package.cmake)
