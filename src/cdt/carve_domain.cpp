@@ -6,6 +6,7 @@
 #include <utility>
 
 #include "delaunay/locate.h"
+#include "io/c_number.h"
 #include "predicates/predicates.h"
 #include "tetmesh/error.h"
 
@@ -79,8 +80,8 @@ TetId locate_off_facets(const CdtMesh& mesh, const plc::Plc& plc,
   if (facet >= 0)
     throw Error(ErrorKind::Input,
                 std::string(what) + " " + std::to_string(index + static_cast<std::size_t>(plc.first_number)) +
-                    " (" + std::to_string(p[0]) + ", " + std::to_string(p[1]) + ", " +
-                    std::to_string(p[2]) + ") lies on facet " +
+                    " (" + io::c_number(p[0], 'f', 6) + ", " + io::c_number(p[1], 'f', 6) + ", " +
+                    io::c_number(p[2], 'f', 6) + ") lies on facet " +
                     std::to_string(plc.facets[static_cast<std::size_t>(facet)].input_facet +
                                    plc.first_number) +
                     ", so it does not tell which side it means; move it off the facet");
@@ -104,8 +105,9 @@ TetId locate_off_facets(const CdtMesh& mesh, const plc::Plc& plc,
       return "point " + std::to_string(plc.input_of_vertex[static_cast<std::size_t>(v)] +
                                        plc.first_number);
     const double* p = mesh.point(v);
-    return "Steiner point (" + std::to_string(p[0]) + ", " + std::to_string(p[1]) + ", " +
-           std::to_string(p[2]) + ")";
+    // "%f" as std::to_string(double) printed it, but in the C locale whatever the program's.
+    return "Steiner point (" + io::c_number(p[0], 'f', 6) + ", " + io::c_number(p[1], 'f', 6) +
+           ", " + io::c_number(p[2], 'f', 6) + ")";
   };
   for (const auto& e : uses) {
     if (e.second != 1) continue;
