@@ -43,10 +43,16 @@ void angles_from_normals(const Vec normal[4], std::array<double, 6>& angles) {
   for (int e = 0; e < 6; ++e) {
     const Vec& n1 = normal[kEdges[e][2]];
     const Vec& n2 = normal[kEdges[e][3]];
-    // Interior angle = pi - angle between outward normals.
-    const double cosine = std::clamp(-dot(n1, n2) / (norm(n1) * norm(n2)), -1.0, 1.0);
-    const double angle = std::acos(cosine) * 180.0 / M_PI;
-    angles[e] = std::isfinite(angle) ? angle : 0;  // a zero-area face has no defined angle
+    // Interior angle = pi - angle between the outward normals. acos(cosine) loses digits near
+    // 0 and 180 degrees (a 0.001-degree sliver angle came out 4e-7 off relatively, and any
+    // angle below about 1e-6 degrees came out 0), so there the angle is atan2 of sine and
+    // cosine. In between acos is as accurate and puts exact lattice angles (60, 90, 120) in
+    // the same -V histogram bins as before. A zero-area face gives atan2(0, 0) = 0.
+    const double cosine = -dot(n1, n2) / (norm(n1) * norm(n2));
+    const double radians = std::fabs(cosine) <= 0.9 ? std::acos(cosine)
+                                                    : std::atan2(norm(cross(n1, n2)), -dot(n1, n2));
+    const double angle = radians * 180.0 / M_PI;
+    angles[e] = std::isfinite(angle) ? angle : 0;
   }
 }
 

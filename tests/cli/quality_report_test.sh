@@ -1,6 +1,9 @@
 # The -V quality report prints the same numbers as before the per-tet measures moved into
 # src/report/tet_quality: each expected file is the report section printed by the code before
-# that change (tests/data/quality_report/*.expected), compared line for line.
+# that change (tests/data/quality_report/*.expected), compared line for line. One number was
+# changed on purpose since: slab_2000's smallest dihedral angle, which acos rounded to 0, is
+# 9.27838e-09 degrees (numpy's independent formula agrees), now that angles near 0 and 180
+# degrees use atan2 (src/report/tet_quality.cpp).
 source "$(dirname "$0")/lib.sh" "$@"
 set -e
 EXPECTED="$SRC/tests/data/quality_report"
