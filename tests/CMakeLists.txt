@@ -2,7 +2,7 @@
 #   tests/unit/<subject>/*_test.cpp   -> one GoogleTest binary `unit_<subject>`, core only
 #   tests/exact/<subject>/*_test.cpp  -> one binary `exact_<subject>`, may include CGAL (slow to compile)
 #   tests/cli/                        -> shell-driven tests of the built programs
-#   tests/python/test_*.py            -> pytest files of the Python module, one ctest entry each
+#   tests/python/test_*.py            -> pytest files (the Python module; the programs' VTK/gmsh output), one ctest entry each
 #   tests/fuzz/fuzz_<reader>.cpp      -> libFuzzer targets (TETMESH_FUZZ=ON, clang)
 find_package(GTest REQUIRED)
 include(GoogleTest)

@@ -111,4 +111,17 @@ MeshData read_by_extension(const std::string& path);
 // .off .mesh (Medit) .msh (Gid). Throws Error{Usage} for one it cannot write.
 void write_by_extension(const std::string& path, const MeshData& m, const WriteOptions& w);
 
+// --- Visualisation and exchange formats (tetmesh additions) ------------------------------
+// VTK unstructured grid of the tets (4 or 10 nodes: VTK_TETRA, VTK_QUADRATIC_TETRA in VTK's
+// node order), 0-based whatever -z says: points (Float64), point data point_marker (Int32,
+// when m has point markers and w.markers), cell data region_attribute (one array per tet
+// attribute column: region_attribute, region_attribute_2, ...), radius_edge_ratio and
+// min_dihedral_angle (degrees), all Float64. See docs/formats-vtk-gmsh.md.
+void write_vtk(const std::string& path, const MeshData& m, const WriteOptions& w);  // -k: legacy ASCII
+void write_vtu(const std::string& path, const MeshData& m, const WriteOptions& w);  // -kk: XML, raw appended
+// gmsh MSH 4.1 ASCII (-GG): tets (type 4, or 11 with -o2) and the triangles of m.trifaces
+// (type 2); one volume entity per distinct region attribute (or one), one surface entity per
+// distinct facet marker (or one), each a physical group. Tags number from 1.
+void write_gmsh(const std::string& path, const MeshData& m, const WriteOptions& w);
+
 }  // namespace tetmesh::io

@@ -1,6 +1,7 @@
 // tetmesh::Options — TetGen 1.4 command-line switches, parsed.
 //
-// Switch string syntax (manual section 3.1): -pq__a__AriYMS__T__dzjo_fengGOJBNEFICQVvh.
+// Switch string syntax (manual section 3.1): -pq__a__AriYMS__T__dzjo_fengGOJBNEFICQVvh;
+// tetmesh adds -k/-kk (VTK .vtk/.vtu output) and -GG (gmsh 4.1 .msh instead of Gid).
 // Numbers are glued to their switch ("q1.414", "a0.1", "T1e-10", "o2", "S500"); the leading dash
 // is optional. Some switches count repetitions ("AA", "YY", "CC", "VVV"); 'a' may be given twice,
 // once with a number (global bound) and once without (per-region / .vol bounds).
@@ -33,7 +34,9 @@ struct Options {
   bool edges = false;               // -e
   bool neighbors = false;           // -n
   bool medit = false;               // -g  .mesh output
-  bool gid = false;                 // -G  .msh output
+  bool gid = false;                 // -G  Gid .msh output
+  bool gmsh = false;                // -GG gmsh 4.1 .msh output instead of Gid's
+  int vtk = 0;                      // -k  legacy .vtk (1), -kk XML .vtu (2)
   bool geomview = false;            // -O  .off output
   bool no_boundary_markers = false; // -B
   bool no_node = false;             // -N

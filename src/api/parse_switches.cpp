@@ -132,7 +132,15 @@ Options parse_switches(std::string_view switches) {
       case 'e': o.edges = true; break;
       case 'n': o.neighbors = true; break;
       case 'g': o.medit = true; break;
-      case 'G': o.gid = true; break;
+      case 'G':  // -G Gid, -GG gmsh 4.1: both would be named xxx.1.msh, so one replaces the other
+        if (o.gid || o.gmsh) {
+          o.gid = false;
+          o.gmsh = true;
+        } else {
+          o.gid = true;
+        }
+        break;
+      case 'k': o.vtk = std::min(o.vtk + 1, 2); break;
       case 'O': o.geomview = true; break;
       case 'B': o.no_boundary_markers = true; break;
       case 'N': o.no_node = true; break;

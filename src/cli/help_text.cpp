@@ -3,7 +3,7 @@
 namespace tetmesh::cli {
 
 std::string usage_text() {
-  return "Usage: tetmesh [-pq__a__AriYMS__T__dzjo_fengGOJBNEFICQVvh] input_file\n"
+  return "Usage: tetmesh [-pq__a__AriYMS__T__dzjo_fengGOkJBNEFICQVvh] input_file\n"
          "  input_file: .node (Delaunay tetrahedralization), .poly .smesh .off .ply .stl .mesh\n"
          "  .msh (with -p), or a mesh base name (with -r).\n"
          "Run 'tetmesh -h' for the list of switches.\n";
@@ -37,8 +37,11 @@ std::string help_text() {
          "  -e   Outputs edges (subsegments) to the .edge file.\n"
          "  -n   Outputs tetrahedra neighbours to the .neigh file.\n"
          "  -g   Outputs the mesh to a .mesh file for Medit.\n"
-         "  -G   Outputs the mesh to a .msh file for Gid.\n"
+         "  -G   Outputs the mesh to a .msh file for Gid (-GG: a gmsh 4.1 .msh file instead,\n"
+         "       with region attributes and facet markers as physical groups).\n"
          "  -O   Outputs the boundary to an .off file for Geomview.\n"
+         "  -k   Outputs the mesh to a legacy ASCII .vtk file for ParaView (-kk: an XML .vtu\n"
+         "       file with binary data), with markers, region attributes and tet quality.\n"
          "  -J   No jettison of unused vertices from the output .node file.\n"
          "  -B   Suppresses boundary markers in the output files.\n"
          "  -N   Suppresses the output .node file.\n"

@@ -13,10 +13,11 @@ namespace tetmesh::cli {
 
 struct OutputFile {
   std::string path;
-  enum class Format { Node, Ele, Face, Edge, Neigh, Medit, Gid, Off } format;
+  enum class Format { Node, Ele, Face, Edge, Neigh, Medit, Gid, Gmsh, Off, Vtk, Vtu } format;
 };
 
-// The files this run will write, in order (manual 3.2.9 for -N -E -F -I, -e -n -g -G -O).
+// The files this run will write, in order (manual 3.2.9 for -N -E -F -I, -e -n -g -G -O; then
+// tetmesh's -GG, -k and -kk, which -N -E -F do not suppress).
 std::vector<OutputFile> planned_outputs(const InputFiles& files, const Options& options,
                                         const MeshData& out);
 

@@ -8,7 +8,7 @@ expect_err "Usage: tetmesh" "no arguments"
 
 run "$TETMESH" -h
 expect_rc 0 "-h"
-for s in p q a A r i Y M S T d z j o2 f e n g G O J B N E F I C Q V v h; do
+for s in p q a A r i Y M S T d z j o2 f e n g G O k J B N E F I C Q V v h; do
   grep -qE -- "^  -$s " <<<"$out" || fail "-h lists no line for -$s"
 done
 

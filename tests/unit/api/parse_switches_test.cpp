@@ -77,6 +77,21 @@ TEST(ParseSwitches, EverySwitchLetterSetsItsField) {
   EXPECT_FALSE(parse_switches("J").jettison);
 }
 
+TEST(ParseSwitches, VtkAndGmshOutputSwitches) {
+  EXPECT_EQ(parse_switches("k").vtk, 1);
+  EXPECT_EQ(parse_switches("kk").vtk, 2);
+  EXPECT_EQ(parse_switches("kkk").vtk, 2);
+  EXPECT_EQ(parse_switches("pkAk").vtk, 2);
+  auto g = parse_switches("G");
+  EXPECT_TRUE(g.gid && !g.gmsh);
+  auto gg = parse_switches("GG");  // both would be xxx.1.msh: gmsh replaces Gid
+  EXPECT_TRUE(gg.gmsh && !gg.gid);
+  auto split = parse_switches("GpG");
+  EXPECT_TRUE(split.gmsh && !split.gid);
+  EXPECT_EQ(parse_switches("p").vtk, 0);
+  EXPECT_FALSE(parse_switches("p").gmsh);
+}
+
 void expect_usage_error(const char* switches, const char* fragment) {
   try {
     parse_switches(switches);
