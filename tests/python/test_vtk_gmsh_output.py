@@ -180,6 +180,16 @@ def test_vtk_readers(case, ext):
         for i, (a, b) in enumerate(VTK_O2):
             mid = 0.5 * (points[cells[:, a]] + points[cells[:, b]])
             assert np.array_equal(points[cells[:, 4 + i]], mid)
+    # VTK's orientation: corners 0, 1, 2 counter-clockwise seen from corner 3.
+    p = points[cells[:, :4]]
+    signed = np.einsum("ni,ni->n", np.cross(p[:, 1] - p[:, 0], p[:, 2] - p[:, 0]), p[:, 3] - p[:, 0])
+    assert np.all(signed > 0)
+    if not case.o2:  # and VTK agrees (its quality filter does linear tets only)
+        q = vtk.vtkMeshQuality()
+        q.SetInputData(grid)
+        q.SetTetQualityMeasureToVolume()
+        q.Update()
+        assert np.all(vtk_to_numpy(q.GetOutput().GetCellData().GetArray("Quality")) > 0)
     pd, cd = grid.GetPointData(), grid.GetCellData()
     if case.markers is not None:
         marker = pd.GetArray("point_marker")
