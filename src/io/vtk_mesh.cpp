@@ -1,8 +1,10 @@
 #include "io/vtk_mesh.h"
 
 #include <array>
+#include <thread>
 
 #include "io/tet10_order.h"
+#include "io/write_text_file.h"
 #include "report/tet_quality.h"
 #include "tetmesh/error.h"
 
@@ -35,10 +37,20 @@ VtkMesh vtk_mesh(const MeshData& m, const WriteOptions& w) {
   }
   VtkCellArray ratio{"radius_edge_ratio", std::vector<double>(n)};
   VtkCellArray dihedral{"min_dihedral_angle", std::vector<double>(n)};
-  for (std::size_t t = 0; t < n; ++t) {
-    const report::TetQuality q = report::tet_quality(m, t);
-    ratio.values[t] = q.radius_edge_ratio;
-    dihedral.values[t] = q.min_dihedral;
+  auto measure = [&](std::size_t begin, std::size_t end) {
+    for (std::size_t t = begin; t < end; ++t) {
+      const report::TetQuality q = report::tet_quality(m, t);
+      ratio.values[t] = q.radius_edge_ratio;
+      dihedral.values[t] = q.min_dihedral;
+    }
+  };
+  // About 0.2 us a tet: worth a second thread on big meshes (same values either way).
+  if (detail::format_on_two_threads(n)) {
+    std::thread other(measure, n / 2, n);
+    measure(0, n / 2);
+    other.join();
+  } else {
+    measure(0, n);
   }
   v.cell_arrays.push_back(std::move(ratio));
   v.cell_arrays.push_back(std::move(dihedral));

@@ -22,7 +22,7 @@ struct VtkCellArray {
 struct VtkMesh {
   int cell_type = kVtkTetra;
   int nodes_per_cell = 4;
-  std::vector<std::int64_t> connectivity;  // nodes_per_cell per cell, 0-based, VTK order
+  std::vector<std::int32_t> connectivity;  // nodes_per_cell per cell, 0-based, VTK order
   bool point_markers = false;              // write MeshData::point_markers as point_marker
   // region_attribute (then region_attribute_2, ... for further tet attribute columns),
   // radius_edge_ratio, min_dihedral_angle (degrees).
@@ -30,6 +30,7 @@ struct VtkMesh {
 };
 
 // Input: a tet mesh with 4 or 10 corners per tet. VTK indices are 0-based whatever -z says.
+// The quality arrays are computed on two threads for big meshes.
 VtkMesh vtk_mesh(const MeshData& m, const WriteOptions& w);
 
 }  // namespace tetmesh::io

@@ -93,10 +93,18 @@ void write_vtu(const std::string& path, const MeshData& m, const WriteOptions& w
   xml += "      </CellData>\n      <Points>\n";
   xml += data_array("Float64", "Points", 3, data.add(m.points));
   xml += "      </Points>\n      <Cells>\n";
-  xml += data_array("Int64", "connectivity", 1, data.add(v.connectivity));
-  std::vector<std::int64_t> offsets(nc);  // lives until the block is written, as the others
-  for (std::size_t t = 0; t < nc; ++t) offsets[t] = static_cast<std::int64_t>((t + 1) * v.nodes_per_cell);
-  xml += data_array("Int64", "offsets", 1, data.add(offsets));
+  // Int32 indices (MeshData's own); offsets too unless they pass 2^31 (over 200 million tets).
+  xml += data_array("Int32", "connectivity", 1, data.add(v.connectivity));
+  const std::size_t k = static_cast<std::size_t>(v.nodes_per_cell);
+  const bool wide = nc * k > static_cast<std::size_t>(INT32_MAX);
+  std::vector<std::int32_t> offsets32(wide ? 0 : nc);  // live until the block is written
+  std::vector<std::int64_t> offsets64(wide ? nc : 0);
+  for (std::size_t t = 0; t < nc; ++t) {
+    if (wide) offsets64[t] = static_cast<std::int64_t>((t + 1) * k);
+    else offsets32[t] = static_cast<std::int32_t>((t + 1) * k);
+  }
+  xml += wide ? data_array("Int64", "offsets", 1, data.add(offsets64))
+              : data_array("Int32", "offsets", 1, data.add(offsets32));
   const std::vector<std::uint8_t> types(nc, static_cast<std::uint8_t>(v.cell_type));
   xml += data_array("UInt8", "types", 1, data.add(types));
   xml += "      </Cells>\n    </Piece>\n  </UnstructuredGrid>\n  <AppendedData encoding=\"raw\">\n   _";

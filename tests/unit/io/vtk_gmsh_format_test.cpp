@@ -143,7 +143,10 @@ TEST(vtu_format, appended_raw_arrays_in_declared_order) {
   double points[15];
   std::memcpy(points, arrays[4].data(), sizeof points);  // this test host is little-endian
   for (int i = 0; i < 15; ++i) EXPECT_EQ(points[i], m.points[i]);
-  std::int64_t connectivity[8], offsets[2];
+  EXPECT_NE(text.find("<DataArray type=\"Int32\" Name=\"connectivity\""), std::string::npos);
+  ASSERT_EQ(arrays[5].size(), 8 * 4u);
+  ASSERT_EQ(arrays[6].size(), 2 * 4u);
+  std::int32_t connectivity[8], offsets[2];
   std::memcpy(connectivity, arrays[5].data(), sizeof connectivity);
   std::memcpy(offsets, arrays[6].data(), sizeof offsets);
   for (int i = 0; i < 8; ++i) EXPECT_EQ(connectivity[i], m.tets[i]);
