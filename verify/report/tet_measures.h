@@ -1,5 +1,6 @@
-// Per-tet shape measures for the report's histograms and its worst-quality highlighting.
-// Floating point: they describe the mesh, they prove nothing (the checks do that).
+// Per-tet shape measures for the report's histograms and its worst-quality highlighting:
+// the core library's tet_quality (src/report/tet_quality.h) for every tet whose corners exist,
+// with the volume signed. Floating point: they describe the mesh, they prove nothing.
 #pragma once
 
 #include <cstddef>
