@@ -1,5 +1,7 @@
 #include "checks_table.h"
 
+#include <algorithm>
+
 #include "html_escape.h"
 #include "number_text.h"
 
@@ -8,6 +10,8 @@ namespace {
 
 // Offenders shown in the row itself; the rest of the kept ones fold into <details>.
 constexpr std::size_t kShownInRow = 3;
+// At most this many per check on the page (--max-offenders may keep far more).
+constexpr std::size_t kListedInPage = 100;
 
 const char* status_of(const tetverify::CheckResult& r) {
   return !r.applicable ? "SKIP" : (r.passed ? "PASS" : "FAIL");
@@ -43,8 +47,8 @@ std::string checks_table(const std::vector<tetverify::CheckResult>& results, int
     const std::string status = status_of(r);
     std::string cls = status == "FAIL" ? "fail" : status == "PASS" ? "pass" : "skip";
     s += "<tr class=\"" + cls + "\" id=\"check-" + html_escape(r.name) + "\"><td>" +
-         html_escape(r.name) + "</td><td class=\"status\">" + status + "</td><td>" + std::to_string(r.failures) +
-         "</td><td class=\"figures\"><div class=\"counts\">";
+         html_escape(r.name) + "</td><td class=\"status\">" + status + "</td><td>" +
+         std::to_string(r.failures) + "</td><td class=\"figures\"><div class=\"counts\">";
     for (std::size_t i = 0; i < r.counts.size(); ++i)
       s += (i ? " " : "") + html_escape(r.counts[i].first) + "=" +
            std::to_string(r.counts[i].second);
@@ -53,16 +57,19 @@ std::string checks_table(const std::vector<tetverify::CheckResult>& results, int
     s += "</td><td class=\"culprits\">";
     for (std::size_t i = 0; i < r.offenders.size() && i < kShownInRow; ++i)
       s += "<div>" + offender_html(r.offenders[i], first_number) + "</div>";
-    if (r.offenders.size() > kShownInRow) {
-      s += "<details><summary>" + std::to_string(r.offenders.size() - kShownInRow) +
-           " more listed</summary>";
-      for (std::size_t i = kShownInRow; i < r.offenders.size(); ++i)
+    const std::size_t listed = std::min(r.offenders.size(), kListedInPage);
+    if (listed > kShownInRow) {
+      s += "<details><summary>" + std::to_string(listed - kShownInRow) + " more listed</summary>";
+      for (std::size_t i = kShownInRow; i < listed; ++i)
         s += "<div>" + offender_html(r.offenders[i], first_number) + "</div>";
       s += "</details>";
     }
-    if (r.failures > r.offenders.size())
-      s += "<div class=\"muted\">... " + std::to_string(r.failures - r.offenders.size()) +
-           " more not listed (--max-offenders)</div>";
+    if (r.failures > listed)
+      s += "<div class=\"muted\">... " + std::to_string(r.failures - listed) + " more not listed" +
+           (listed < r.offenders.size()
+                ? " here (the text output has " + std::to_string(r.offenders.size()) + ")"
+                : " (--max-offenders)") +
+           "</div>";
     s += "</td></tr>\n";
   }
   return s + "</table>\n";

@@ -14,6 +14,9 @@ namespace {
 constexpr double kExtent = 4000;
 constexpr double kMargin = 20;
 constexpr std::size_t kMaxRings = 200;
+// Worst-shaped sections beyond this many share one path with no tooltips (a tooltip costs
+// ~150 bytes; a million-tet mesh has a few hundred worst sections on a plane).
+constexpr std::size_t kMaxWorstTooltips = 2000;
 
 struct Frame {
   double u0, v1, scale;
@@ -71,9 +74,14 @@ CutPicture draw_cut(const CutPictureInput& in) {
     else
       ordinary.push_back(&p);
   }
-  // Culprits and worst tets first, each capped at half the budget; the rest is sampled.
+  // Culprits and worst tets first, each capped at half the budget (the very worst kept);
+  // the rest is sampled.
   const std::size_t half = in.max_polygons / 2;
   culprits.resize(std::min(culprits.size(), half));
+  const std::vector<double>& ratio = in.measures->radius_edge;
+  std::stable_sort(worst.begin(), worst.end(), [&](const CutPolygon* a, const CutPolygon* b) {
+    return ratio[a->tet] > ratio[b->tet];
+  });
   worst.resize(std::min(worst.size(), half));
   const std::size_t room = in.max_polygons - culprits.size() - worst.size();
   out.sample_step =
@@ -92,7 +100,14 @@ CutPicture draw_cut(const CutPictureInput& in) {
     svg += "M" + points_of(*ordinary[i], f, "L") + "Z";
     ++out.drawn;
   }
+  svg += "\"/>\n<path class=\"cut-worst-rest\" d=\"";
+  for (std::size_t i = kMaxWorstTooltips; i < worst.size(); ++i) {
+    svg += "M" + points_of(*worst[i], f, "L") + "Z";
+    ++out.drawn;
+  }
   svg += "\"/>\n";
+  out.worst_drawn = worst.size();
+  if (worst.size() > kMaxWorstTooltips) worst.resize(kMaxWorstTooltips);
   auto group = [&](const std::vector<const CutPolygon*>& list, const char* cls, const char* what) {
     svg += std::string("<g class=\"") + cls + "\">\n";
     for (const CutPolygon* p : list)
@@ -116,7 +131,6 @@ CutPicture draw_cut(const CutPictureInput& in) {
   }
   svg += "</g>\n";
   out.culprits_drawn = culprits.size();
-  out.worst_drawn = worst.size();
   svg += "</svg>\n";
   return out;
 }

@@ -4,7 +4,8 @@
 // Size: ordinary sections go into one <path> of integer coordinates, and at most
 // `max_polygons` sections are drawn in all; beyond that culprits and worst tets are kept and
 // the other tets are thinned to every k-th (tet order follows space, so the sample is even).
-// Culprit and worst sections are separate <polygon data-tet="ID"> elements with a tooltip.
+// Culprit and worst sections are separate <polygon data-tet="ID"> elements with a tooltip
+// (the 2000 worst of the worst; any more share one path).
 #pragma once
 
 #include <cstddef>

@@ -27,7 +27,7 @@ a.tet { color: #b71c1c; cursor: pointer; text-decoration: underline; }
 svg.cut { display: block; max-width: 100%; max-height: 820px; border: 1px solid #ccc; background: #fff; }
 svg.cut .frame { fill: none; stroke: #999; stroke-dasharray: 4 4; vector-effect: non-scaling-stroke; }
 svg.cut .cut-other { fill: #d9dee6; stroke: #6b7686; stroke-width: 0.5px; vector-effect: non-scaling-stroke; }
-svg.cut .cut-worst polygon { fill: #f5a623; stroke: #8a5a00; stroke-width: 0.8px; vector-effect: non-scaling-stroke; }
+svg.cut .cut-worst polygon, svg.cut .cut-worst-rest { fill: #f5a623; stroke: #8a5a00; stroke-width: 0.8px; vector-effect: non-scaling-stroke; }
 svg.cut .cut-culprit polygon { fill: #e53935; stroke: #7f0000; stroke-width: 1.5px; vector-effect: non-scaling-stroke; }
 svg.cut .ring circle { fill: none; stroke: #e53935; stroke-width: 2px; vector-effect: non-scaling-stroke; }
 svg.cut polygon.focus { stroke: #000; stroke-width: 4px; }

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "culprit_tets.h"
+#include "cut_picture.h"
 #include "exact/verify/verify_fixtures.h"
 #include "html_escape.h"
 #include "mesh_cut.h"
@@ -33,6 +34,29 @@ tetmesh::MeshData unit_tet() {
   tetmesh::MeshData m;
   m.points = {0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1};
   m.tets = {0, 1, 2, 3};
+  return m;
+}
+
+// n^3 unit cubes, each split into the 6 tets of its Kuhn (path) subdivision.
+tetmesh::MeshData kuhn_grid(int n) {
+  tetmesh::MeshData m;
+  auto id = [&](int i, int j, int k) { return (k * (n + 1) + j) * (n + 1) + i; };
+  for (int k = 0; k <= n; ++k)
+    for (int j = 0; j <= n; ++j)
+      for (int i = 0; i <= n; ++i)
+        m.points.insert(m.points.end(), {double(i), double(j), double(k)});
+  const int perms[6][3] = {{0, 1, 2}, {0, 2, 1}, {1, 0, 2}, {1, 2, 0}, {2, 0, 1}, {2, 1, 0}};
+  for (int k = 0; k < n; ++k)
+    for (int j = 0; j < n; ++j)
+      for (int i = 0; i < n; ++i)
+        for (const auto& p : perms) {
+          int c[3] = {i, j, k};
+          m.tets.push_back(id(c[0], c[1], c[2]));
+          for (int step : p) {
+            ++c[step];
+            m.tets.push_back(id(c[0], c[1], c[2]));
+          }
+        }
   return m;
 }
 
@@ -100,6 +124,38 @@ TEST(html_report, tets_with_missing_corners_are_skipped) {
   EXPECT_FALSE(t.usable[0]);
   double lo[3], hi[3];
   EXPECT_FALSE(used_bounding_box(m, lo, hi));
+}
+
+TEST(html_report, a_capped_cut_keeps_the_culprits_and_samples_the_rest) {
+  tetmesh::MeshData m = kuhn_grid(20);  // 48000 tets; all 6 of a cube cross z = 10.3
+  const TetMeasures measures = measure_tets(m);
+  std::vector<char> culprit(m.num_tets(), 0), worst(m.num_tets(), 0);
+  const std::size_t target = 6 * (10 * 400 + 7 * 20 + 3) + 4;  // a tet in cube (3, 7, 10)
+  culprit[target] = 1;
+  CutPictureInput in;
+  in.mesh = &m;
+  in.plane = {2, 10.3};
+  for (int i = 0; i < 3; ++i) in.hi[i] = 20;
+  in.culprit = &culprit;
+  in.worst = &worst;
+  in.measures = &measures;
+  in.max_polygons = 500;
+  CutPicture pic = draw_cut(in);
+  EXPECT_EQ(pic.crossing, 2400u);
+  EXPECT_LE(pic.drawn, 500u);
+  EXPECT_GE(pic.drawn, 400u);
+  EXPECT_EQ(pic.culprits_drawn, 1u);
+  EXPECT_EQ(pic.sample_step, 5u);  // 2399 others in 499 places
+  EXPECT_NE(pic.svg.find("<polygon data-tet=\"" + std::to_string(target) + "\""),
+            std::string::npos);
+  // Ordinary sections cost ~25 bytes each (integer corners in one path): 40000 of them, the
+  // cap, stay near 1 MB.
+  EXPECT_LT(pic.svg.size(), 40 * pic.drawn + 4096) << pic.svg.size();
+
+  in.max_polygons = 40000;  // no cap: every section drawn
+  pic = draw_cut(in);
+  EXPECT_EQ(pic.drawn, 2400u);
+  EXPECT_EQ(pic.sample_step, 1u);
 }
 
 TEST(html_report, parses_cut_planes) {
