@@ -52,8 +52,24 @@ culprit_polygons "$WORK/fail.html" | grep -qF '<polygon data-tet="7"' ||
 has "$WORK/fail.html" 'b&lt;i&gt;&amp;x' "escaped file name"
 lacks "$WORK/fail.html" 'b<i>&x' "raw file name"
 
+# A non-Delaunay face: two tets on triangle 1 2 3 with apexes 4 (high) and 5 (close below, so
+# inside the sphere of 1 2 3 4). Only the delaunay check runs: its failing face names no tet,
+# and its culprits must be both tets.
+printf '5 3 0 0\n1 0 0 0\n2 1 0 0\n3 0 1 0\n4 0.3 0.3 2\n5 0.3 0.3 -0.1\n' >"$WORK/nd.node"
+printf '2 4 0\n1 1 2 3 4\n2 1 3 2 5\n' >"$WORK/nd.ele"
+"$TETCHECK" "$WORK/nd" --checks delaunay --html "$WORK/nd.html" >"$WORK/nd.out" 2>&1
+rc=$?
+[ "$rc" -eq 1 ] || fail "non-Delaunay face: exit code $rc (want 1): $(head -c 400 "$WORK/nd.out")"
+grep -qE 'id="check-delaunay"><td>delaunay</td><td class="status">FAIL' "$WORK/nd.html" ||
+  fail "non-Delaunay face: no FAIL row for delaunay"
+has "$WORK/nd.html" "face [1 3 2 4 5]" "non-Delaunay face: the face and its apexes in the table"
+for t in 1 2; do
+  culprit_polygons "$WORK/nd.html" | grep -qF "<polygon data-tet=\"$t\"" ||
+    fail "non-Delaunay face: tet $t is not drawn as a culprit in the cut"
+done
+
 # Self-contained: nothing to fetch, exactly one inline script, the three histograms.
-for page in "$WORK/pass.html" "$WORK/fail.html"; do
+for page in "$WORK/pass.html" "$WORK/fail.html" "$WORK/nd.html"; do
   lacks "$page" "http" "self-contained page"
   lacks "$page" "<link" "self-contained page"
   lacks "$page" "src=" "self-contained page"
