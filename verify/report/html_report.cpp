@@ -75,23 +75,23 @@ std::string cut_section(const ReportInput& in, const TetMeasures& m, const Culpr
   if (!used_bounding_box(mesh, lo, hi))
     return s + "<p>No tet has existing corners: nothing to draw.</p>\n";
 
-  // The plane: --cut, else normal to the box's thinnest side through the first culprit
-  // (so it shows) or the box centre.
-  double centroid[3] = {0, 0, 0};
+  // The plane: --cut, else through the first culprit (so it shows) or the box centre.
+  const double* culprit_corners[4] = {nullptr, nullptr, nullptr, nullptr};
   if (culprits.first >= 0)
     for (int k = 0; k < 4; ++k)
-      for (int i = 0; i < 3; ++i)
-        centroid[i] +=
-            0.25 * mesh.points[3 * static_cast<std::size_t>(
-                                       mesh.tets[culprits.first * mesh.corners_per_tet + k]) +
-                               i];
-  CutPlane plane = choose_cut(lo, hi, culprits.first >= 0 ? centroid : nullptr);
+      culprit_corners[k] =
+          &mesh.points[3 * static_cast<std::size_t>(
+                               mesh.tets[culprits.first * mesh.corners_per_tet + k])];
+  const double* const* through = culprits.first >= 0 ? culprit_corners : nullptr;
+  CutPlane plane = choose_cut(lo, hi, through);
   std::string why;
   if (in.cut_axis_given) {
     plane.axis = in.cut.axis;
-    plane.position = in.cut_position_given ? in.cut.position
-                     : culprits.first >= 0 ? centroid[plane.axis]
-                                           : 0.5 * (lo[plane.axis] + hi[plane.axis]);
+    plane.position = 0.5 * (lo[plane.axis] + hi[plane.axis]);
+    if (through)
+      plane.position = 0.25 * (through[0][plane.axis] + through[1][plane.axis] +
+                               through[2][plane.axis] + through[3][plane.axis]);
+    if (in.cut_position_given) plane.position = in.cut.position;
   }
   if (in.cut_position_given)
     why = "as asked (--cut)";
@@ -100,7 +100,9 @@ std::string cut_section(const ReportInput& in, const TetMeasures& m, const Culpr
           ", the first culprit of the failed checks";
   else
     why = "through the centre of the mesh's bounding box";
-  if (!in.cut_axis_given) why += ", normal to the box's thinnest side";
+  if (!in.cut_axis_given)
+    why += through ? ", normal to the box's thinnest side along which that tet has some extent"
+                   : ", normal to the box's thinnest side";
 
   CutPictureInput pic_in;
   pic_in.mesh = &mesh;

@@ -49,12 +49,27 @@ bool used_bounding_box(const tetmesh::MeshData& mesh, double lo[3], double hi[3]
   return any;
 }
 
-CutPlane choose_cut(const double lo[3], const double hi[3], const double* through) {
+CutPlane choose_cut(const double lo[3], const double hi[3], const double* const* tet) {
+  bool allowed[3] = {true, true, true};
+  if (tet) {
+    bool any = false;
+    for (int i = 0; i < 3; ++i) {
+      double a = tet[0][i], b = tet[0][i];
+      for (int k = 1; k < 4; ++k) a = std::min(a, tet[k][i]), b = std::max(b, tet[k][i]);
+      allowed[i] = b > a;
+      any = any || allowed[i];
+    }
+    if (!any) allowed[0] = allowed[1] = allowed[2] = true;  // all four corners coincide
+  }
   CutPlane plane;
-  plane.axis = 0;
-  for (int i = 1; i < 3; ++i)
-    if (hi[i] - lo[i] < hi[plane.axis] - lo[plane.axis]) plane.axis = i;
-  plane.position = through ? through[plane.axis] : 0.5 * (lo[plane.axis] + hi[plane.axis]);
+  plane.axis = -1;
+  for (int i = 0; i < 3; ++i)
+    if (allowed[i] && (plane.axis < 0 || hi[i] - lo[i] < hi[plane.axis] - lo[plane.axis]))
+      plane.axis = i;
+  plane.position = 0.5 * (lo[plane.axis] + hi[plane.axis]);
+  if (tet)
+    plane.position =
+        0.25 * (tet[0][plane.axis] + tet[1][plane.axis] + tet[2][plane.axis] + tet[3][plane.axis]);
   return plane;
 }
 

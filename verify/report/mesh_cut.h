@@ -37,8 +37,10 @@ std::string parse_cut(const std::string& text, CutPlane* plane, bool* has_positi
 bool used_bounding_box(const tetmesh::MeshData& mesh, double lo[3], double hi[3]);
 
 // The default plane: normal to the axis of the box's smallest extent (the largest picture),
-// through `through` (a point to show, e.g. a failing tet's centroid) or the box centre.
-CutPlane choose_cut(const double lo[3], const double hi[3], const double* through);
+// through the box centre; or, given a tet to show (4 corner pointers, e.g. a failing tet),
+// through its centroid and normal to the thinnest axis along which the tet has some extent
+// (a plane containing a flat tet would only touch it).
+CutPlane choose_cut(const double lo[3], const double hi[3], const double* const* tet = nullptr);
 
 // Every tet with existing corners that crosses the plane, in tet order. A tet only touching
 // it (a vertex, an edge or a face lying in the plane) gives no polygon.

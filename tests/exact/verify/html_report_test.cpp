@@ -174,11 +174,20 @@ TEST(html_report, parses_cut_planes) {
 
 TEST(html_report, default_cut_is_normal_to_the_thinnest_side) {
   const double lo[3] = {0, 0, 0}, hi[3] = {4, 1, 2};
-  CutPlane p = choose_cut(lo, hi, nullptr);
+  CutPlane p = choose_cut(lo, hi);
   EXPECT_EQ(p.axis, 1);
   EXPECT_EQ(p.position, 0.5);
-  const double through[3] = {3, 0.25, 1};
-  EXPECT_EQ(choose_cut(lo, hi, through).position, 0.25);
+  // Through a tet's centroid; a flat tet lying in y = 0.25 is cut normal to z instead.
+  const double a[3] = {1, 0, 1}, b[3] = {2, 0.5, 1}, c[3] = {1, 0.5, 2}, d[3] = {2, 0, 2};
+  const double* const tet[4] = {a, b, c, d};
+  p = choose_cut(lo, hi, tet);
+  EXPECT_EQ(p.axis, 1);
+  EXPECT_EQ(p.position, 0.25);
+  const double e[3] = {1, 0.25, 1}, f[3] = {2, 0.25, 1}, g[3] = {1, 0.25, 2}, h[3] = {2, 0.25, 2};
+  const double* const flat[4] = {e, f, g, h};
+  p = choose_cut(lo, hi, flat);
+  EXPECT_EQ(p.axis, 2);
+  EXPECT_EQ(p.position, 1.5);
 }
 
 TEST(html_report, culprits_of_tets_faces_and_edges) {
