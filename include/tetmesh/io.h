@@ -96,7 +96,8 @@ void write_off(const std::string& path, const MeshData& m, const WriteOptions& w
 
 // --- By file extension (case-insensitive) -----------------------------------------------
 enum class FileFormat {
-  Node, Poly, Smesh, Ele, Face, Edge, Neigh, Vol, Var, Off, Ply, Stl, Medit, Gid, Unknown
+  Node, Poly, Smesh, Ele, Face, Edge, Neigh, Vol, Var, Off, Ply, Stl, Medit, Gid, Vtk, Vtu,
+  Unknown
 };
 FileFormat format_of(const std::string& path);
 
@@ -108,7 +109,8 @@ FileFormat format_of(const std::string& path);
 MeshData read_by_extension(const std::string& path);
 
 // Writes `m` in the format of the extension: .node .ele .face .edge .neigh .vol .poly .smesh
-// .off .mesh (Medit) .msh (Gid). Throws Error{Usage} for one it cannot write.
+// .off .mesh (Medit) .msh (Gid) .vtk .vtu (write_vtk, write_vtu). Throws Error{Usage} for one
+// it cannot write.
 void write_by_extension(const std::string& path, const MeshData& m, const WriteOptions& w);
 
 // --- Visualisation and exchange formats (tetmesh additions) ------------------------------

@@ -102,8 +102,9 @@ def read(path):
 
 def write(path, mesh, *, first_number=None, markers=True, command_line="python"):
     """Writes a Mesh in the format of the file extension: .node .ele .face .edge .neigh .vol
-    .poly .smesh .off .mesh (Medit) .msh (Gid). Items are numbered from first_number (default:
-    the mesh's, 0 for meshes made in Python); markers=False drops marker columns (switch B)."""
+    .poly .smesh .off .mesh (Medit) .msh (Gid) .vtk .vtu (VTK, with tet quality arrays). Items
+    are numbered from first_number (default: the mesh's, 0 for meshes made in Python);
+    markers=False drops marker columns (switch B)."""
     if first_number is None:
         first_number = mesh.first_number
     _tetmesh._write(str(path), mesh._fields(), int(first_number), bool(markers), str(command_line))

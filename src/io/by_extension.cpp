@@ -18,7 +18,8 @@ constexpr Extension kExtensions[] = {
     {".ele", FileFormat::Ele},     {".face", FileFormat::Face}, {".edge", FileFormat::Edge},
     {".neigh", FileFormat::Neigh}, {".vol", FileFormat::Vol},   {".var", FileFormat::Var},
     {".off", FileFormat::Off},     {".ply", FileFormat::Ply},   {".stl", FileFormat::Stl},
-    {".mesh", FileFormat::Medit},  {".msh", FileFormat::Gid},
+    {".mesh", FileFormat::Medit},  {".msh", FileFormat::Gid},   {".vtk", FileFormat::Vtk},
+    {".vtu", FileFormat::Vtu},
 };
 
 // Lowercase extension of the file name, dot included ("" when there is none).
@@ -103,6 +104,9 @@ MeshData read_by_extension(const std::string& path) {
       break;
     case FileFormat::Gid:
       throw Error(ErrorKind::Usage, path + ": .msh files (Gid) can be written but not read");
+    case FileFormat::Vtk:
+    case FileFormat::Vtu:
+      throw Error(ErrorKind::Usage, path + ": VTK files can be written but not read");
     case FileFormat::Unknown:
       unknown(path, "read");
   }
@@ -143,6 +147,12 @@ void write_by_extension(const std::string& path, const MeshData& m, const WriteO
       break;
     case FileFormat::Gid:
       write_gid(path, m, w);
+      break;
+    case FileFormat::Vtk:
+      write_vtk(path, m, w);
+      break;
+    case FileFormat::Vtu:
+      write_vtu(path, m, w);
       break;
     case FileFormat::Var:
     case FileFormat::Ply:

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <fstream>
 #include <string>
 
 #include "tetmesh/io.h"
@@ -67,6 +68,24 @@ TEST(by_extension, refuses_what_it_cannot_do) {
             std::string::npos);
   error_of([&] { io::read_by_extension(temp_path("missing.ele")); }, ErrorKind::Io);
   error_of([&] { io::read_by_extension(kData + "example.var"); }, ErrorKind::Usage);
+  error_of([&] { io::read_by_extension(temp_path("x.vtu")); }, ErrorKind::Usage);
+}
+
+TEST(by_extension, writes_vtk_files) {
+  EXPECT_EQ(io::format_of("x.1.VTK"), F::Vtk);
+  EXPECT_EQ(io::format_of("x.vtu"), F::Vtu);
+  MeshData m;
+  m.points = {0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1};
+  m.tets = {0, 1, 2, 3};
+  io::WriteOptions w;
+  io::write_by_extension(temp_path("w.vtk"), m, w);
+  io::write_by_extension(temp_path("w.vtu"), m, w);
+  std::ifstream vtk(temp_path("w.vtk")), vtu(temp_path("w.vtu"));
+  std::string first, second;
+  std::getline(vtk, first);
+  std::getline(vtu, second);
+  EXPECT_EQ(first, "# vtk DataFile Version 2.0");
+  EXPECT_EQ(second, "<?xml version=\"1.0\"?>");
 }
 
 }  // namespace
