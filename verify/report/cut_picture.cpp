@@ -84,8 +84,8 @@ CutPicture draw_cut(const CutPictureInput& in) {
   });
   worst.resize(std::min(worst.size(), half));
   const std::size_t room = in.max_polygons - culprits.size() - worst.size();
-  out.sample_step =
-      ordinary.size() > room ? (ordinary.size() + room - 1) / std::max<std::size_t>(room, 1) : 1;
+  out.others = ordinary.size();
+  out.others_drawn = std::min(ordinary.size(), room);
 
   std::string& svg = out.svg;
   svg = "<svg class=\"cut\" viewBox=\"0 0 " + std::to_string(width) + " " + std::to_string(height) +
@@ -96,7 +96,10 @@ CutPicture draw_cut(const CutPictureInput& in) {
          std::to_string(std::lround(du * f.scale)) + "\" height=\"" +
          std::to_string(std::lround(dv * f.scale)) + "\"/>\n";
   svg += "<path class=\"cut-other\" d=\"";
-  for (std::size_t i = 0; i < ordinary.size(); i += out.sample_step) {
+  // Sample j of k draws ordinary section floor(j * n / k): evenly spread over tet order.
+  for (std::size_t j = 0; j < out.others_drawn; ++j) {
+    const std::size_t i = static_cast<std::size_t>(static_cast<unsigned long long>(j) *
+                                                   ordinary.size() / out.others_drawn);
     svg += "M" + points_of(*ordinary[i], f, "L") + "Z";
     ++out.drawn;
   }

@@ -3,7 +3,8 @@
 //
 // Size: ordinary sections go into one <path> of integer coordinates, and at most
 // `max_polygons` sections are drawn in all; beyond that culprits and worst tets are kept and
-// the other tets are thinned to every k-th (tet order follows space, so the sample is even).
+// the other tets are sampled evenly over tet order (which follows space in meshes from
+// tetmesh and tetgen, so the sample is spread over the picture).
 // Culprit and worst sections are separate <polygon data-tet="ID"> elements with a tooltip
 // (the 2000 worst of the worst; any more share one path).
 #pragma once
@@ -32,9 +33,10 @@ struct CutPicture {
   std::size_t crossing = 0;  // tets crossing the plane
   std::size_t drawn = 0;     // sections drawn
   std::size_t culprits_drawn = 0, worst_drawn = 0;
-  std::size_t sample_step = 1;  // every k-th ordinary section is drawn
-  std::size_t too_small = 0;    // ordinary sections under one picture unit, left out
-  std::vector<char> on_plane;   // per tet: crosses the plane
+  std::size_t others = 0;        // ordinary sections (neither culprit nor worst, not too small)
+  std::size_t others_drawn = 0;  // of which drawn: all, or an even sample within the budget
+  std::size_t too_small = 0;     // ordinary sections under one picture unit, left out
+  std::vector<char> on_plane;    // per tet: crosses the plane
 };
 
 CutPicture draw_cut(const CutPictureInput& in);

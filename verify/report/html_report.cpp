@@ -132,9 +132,10 @@ std::string cut_section(const ReportInput& in, const TetMeasures& m, const Culpr
   s += "<p>" + std::to_string(pic.crossing) + " tets cross the plane; drawn " +
        std::to_string(pic.drawn) + ": " + std::to_string(pic.culprits_drawn) + " culprits, " +
        std::to_string(pic.worst_drawn) + " worst-shaped";
-  if (pic.sample_step > 1)
-    s += ", and every " + std::to_string(pic.sample_step) + "th of the others (at most " +
-         std::to_string(in.max_polygons) + " sections are drawn, to keep the page small)";
+  if (pic.others_drawn < pic.others)
+    s += ", and an even sample of " + std::to_string(pic.others_drawn) + " of the " +
+         std::to_string(pic.others) + " others (at most " + std::to_string(in.max_polygons) +
+         " sections are drawn, to keep the page small)";
   else
     s += ", and all others";
   if (pic.too_small)

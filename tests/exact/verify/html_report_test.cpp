@@ -142,10 +142,10 @@ TEST(html_report, a_capped_cut_keeps_the_culprits_and_samples_the_rest) {
   in.max_polygons = 500;
   CutPicture pic = draw_cut(in);
   EXPECT_EQ(pic.crossing, 2400u);
-  EXPECT_LE(pic.drawn, 500u);
-  EXPECT_GE(pic.drawn, 400u);
+  EXPECT_EQ(pic.drawn, 500u);
   EXPECT_EQ(pic.culprits_drawn, 1u);
-  EXPECT_EQ(pic.sample_step, 5u);  // 2399 others in 499 places
+  EXPECT_EQ(pic.others, 2399u);
+  EXPECT_EQ(pic.others_drawn, 499u);  // the rest of the budget
   EXPECT_NE(pic.svg.find("<polygon data-tet=\"" + std::to_string(target) + "\""),
             std::string::npos);
   // Ordinary sections cost ~25 bytes each (integer corners in one path): 40000 of them, the
@@ -155,7 +155,7 @@ TEST(html_report, a_capped_cut_keeps_the_culprits_and_samples_the_rest) {
   in.max_polygons = 40000;  // no cap: every section drawn
   pic = draw_cut(in);
   EXPECT_EQ(pic.drawn, 2400u);
-  EXPECT_EQ(pic.sample_step, 1u);
+  EXPECT_EQ(pic.others_drawn, pic.others);
 }
 
 TEST(html_report, parses_cut_planes) {
