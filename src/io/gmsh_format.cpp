@@ -37,7 +37,7 @@ struct Groups {
   std::vector<double> values;  // sorted; entity e has values[e]
   std::vector<int> physical_tags;
   std::vector<std::string> names;
-  std::vector<int> entity_of;  // per element
+  std::vector<int> entity_of;                // per element
   std::vector<std::array<double, 6>> boxes;  // per entity: min x y z, max x y z
 };
 
@@ -49,7 +49,8 @@ Groups group_by_value(std::size_t count, const ValueOf& value_of, const char* la
   for (std::size_t i = 0; i < count; ++i) index.emplace(value_of(i), 0);
   int largest = 0;
   for (const auto& [v, unused] : index)
-    if (v >= 1 && v <= INT_MAX && v == std::floor(v)) largest = std::max(largest, static_cast<int>(v));
+    if (v >= 1 && v <= INT_MAX && v == std::floor(v))
+      largest = std::max(largest, static_cast<int>(v));
   int next = largest;
   for (auto& [v, e] : index) {
     e = static_cast<int>(g.values.size());
@@ -112,20 +113,21 @@ void write_blocks(detail::StreamingTextFile& file, const Groups& g, int dim, int
     file.text() += std::to_string(dim) + ' ' + std::to_string(e + 1) + ' ' + std::to_string(type) +
                    ' ' + std::to_string(members[e].size()) + '\n';
     const auto& list = members[e];
-    detail::write_lines(file, list.size(), (per_element + 1) * (detail::kMaxIntChars + 1),
-                        [&](std::size_t b, std::size_t end, char* p) {
-                          for (std::size_t k = b; k < end; ++k) {
-                            const std::size_t i = list[k];
-                            p = detail::put_padded(p, static_cast<long long>(first_tag + i), 0);
-                            for (std::size_t c = 0; c < per_element; ++c) {
-                              *p++ = ' ';
-                              p = detail::put_padded(
-                                  p, nodes[i * per_element + static_cast<std::size_t>(order[c])] + 1LL, 0);
-                            }
-                            *p++ = '\n';
-                          }
-                          return p;
-                        });
+    detail::write_lines(
+        file, list.size(), (per_element + 1) * (detail::kMaxIntChars + 1),
+        [&](std::size_t b, std::size_t end, char* p) {
+          for (std::size_t k = b; k < end; ++k) {
+            const std::size_t i = list[k];
+            p = detail::put_padded(p, static_cast<long long>(first_tag + i), 0);
+            for (std::size_t c = 0; c < per_element; ++c) {
+              *p++ = ' ';
+              p = detail::put_padded(
+                  p, nodes[i * per_element + static_cast<std::size_t>(order[c])] + 1LL, 0);
+            }
+            *p++ = '\n';
+          }
+          return p;
+        });
   }
 }
 
@@ -133,19 +135,21 @@ void write_blocks(detail::StreamingTextFile& file, const Groups& g, int dim, int
 
 void write_gmsh(const std::string& path, const MeshData& m, const WriteOptions& w) {
   if (m.corners_per_tet != 4 && m.corners_per_tet != 10)
-    throw Error(ErrorKind::Internal, "gmsh output: tets with " +
-                                         std::to_string(m.corners_per_tet) + " corners");
+    throw Error(ErrorKind::Internal,
+                "gmsh output: tets with " + std::to_string(m.corners_per_tet) + " corners");
   const std::size_t np = m.num_points(), nt = m.num_tets(), nf = m.num_trifaces();
   const std::size_t k = static_cast<std::size_t>(m.corners_per_tet);
   const std::size_t na = static_cast<std::size_t>(m.num_tet_attributes);
 
-  Groups volumes = na > 0 ? group_by_value(nt, [&](std::size_t t) { return m.tet_attributes[t * na]; },
-                                           "region")
-                          : single_group(nt, "volume");
+  Groups volumes = na > 0
+                       ? group_by_value(
+                             nt, [&](std::size_t t) { return m.tet_attributes[t * na]; }, "region")
+                       : single_group(nt, "volume");
   const bool marked = w.markers && m.triface_markers.size() == nf && nf > 0;
   Groups surfaces;
   if (marked) {
-    surfaces = group_by_value(nf, [&](std::size_t f) { return double(m.triface_markers[f]); }, "marker");
+    surfaces = group_by_value(
+        nf, [&](std::size_t f) { return double(m.triface_markers[f]); }, "marker");
   } else if (nf > 0) {
     surfaces.values = {0};
     surfaces.entity_of.assign(nf, 0);  // no physical group: nothing names these faces
@@ -183,24 +187,26 @@ void write_gmsh(const std::string& path, const MeshData& m, const WriteOptions& 
           std::to_string(listed ? 1 : 0) + ' ' + std::to_string(listed) + '\n';
   if (listed) {
     text += "3 1 0 " + std::to_string(np) + '\n';
-    detail::write_lines(file, np, detail::kMaxIntChars + 1, [&](std::size_t b, std::size_t e, char* p) {
-      for (std::size_t i = b; i < e; ++i) {
-        p = detail::put_padded(p, static_cast<long long>(i + 1), 0);
-        *p++ = '\n';
-      }
-      return p;
-    });
-    detail::write_lines(file, np, 3 * (detail::kMaxDoubleChars + 1), [&](std::size_t b, std::size_t e, char* p) {
-      for (std::size_t i = b; i < e; ++i) {
-        p = detail::put_double(p, m.points[3 * i]);
-        *p++ = ' ';
-        p = detail::put_double(p, m.points[3 * i + 1]);
-        *p++ = ' ';
-        p = detail::put_double(p, m.points[3 * i + 2]);
-        *p++ = '\n';
-      }
-      return p;
-    });
+    detail::write_lines(file, np, detail::kMaxIntChars + 1,
+                        [&](std::size_t b, std::size_t e, char* p) {
+                          for (std::size_t i = b; i < e; ++i) {
+                            p = detail::put_padded(p, static_cast<long long>(i + 1), 0);
+                            *p++ = '\n';
+                          }
+                          return p;
+                        });
+    detail::write_lines(file, np, 3 * (detail::kMaxDoubleChars + 1),
+                        [&](std::size_t b, std::size_t e, char* p) {
+                          for (std::size_t i = b; i < e; ++i) {
+                            p = detail::put_double(p, m.points[3 * i]);
+                            *p++ = ' ';
+                            p = detail::put_double(p, m.points[3 * i + 1]);
+                            *p++ = ' ';
+                            p = detail::put_double(p, m.points[3 * i + 2]);
+                            *p++ = '\n';
+                          }
+                          return p;
+                        });
   }
   text += "$EndNodes\n";
 

@@ -12,8 +12,8 @@ namespace tetmesh::io {
 
 VtkMesh vtk_mesh(const MeshData& m, const WriteOptions& w) {
   if (m.corners_per_tet != 4 && m.corners_per_tet != 10)
-    throw Error(ErrorKind::Internal, "VTK output: tets with " +
-                                         std::to_string(m.corners_per_tet) + " corners");
+    throw Error(ErrorKind::Internal,
+                "VTK output: tets with " + std::to_string(m.corners_per_tet) + " corners");
   VtkMesh v;
   const std::size_t n = m.num_tets();
   const std::size_t k = static_cast<std::size_t>(m.corners_per_tet);

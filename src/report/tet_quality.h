@@ -10,7 +10,7 @@
 namespace tetmesh::report {
 
 struct TetQuality {
-  double volume = 0;             // |det| / 6, never negative
+  double volume = 0;  // |det| / 6, never negative
   double shortest_edge = 0;
   double longest_edge = 0;
   double radius_edge_ratio = 0;  // circumradius / shortest edge; +infinity for a flat tet

@@ -67,7 +67,8 @@ TEST(gmsh_round_trip, second_order_tets_keep_our_node_order) {
   m.tets = {0, 1, 2, 3};
   for (const auto& e : tetmesh::output::kSecondOrderEdges) {
     m.tets.push_back(static_cast<int>(m.num_points()));
-    for (int x = 0; x < 3; ++x) m.points.push_back(0.5 * (m.points[3 * e[0] + x] + m.points[3 * e[1] + x]));
+    for (int x = 0; x < 3; ++x)
+      m.points.push_back(0.5 * (m.points[3 * e[0] + x] + m.points[3 * e[1] + x]));
   }
   const MeshData back = write_and_read(m, "o2.msh");
   EXPECT_EQ(back.corners_per_tet, 10);

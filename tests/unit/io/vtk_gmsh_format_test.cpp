@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <cstring>
+#include <limits>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -29,6 +30,23 @@ std::size_t index_of(const std::vector<std::string>& lines, const std::string& l
     if (lines[i] == line) return i;
   ADD_FAILURE() << "no line '" << line << "'";
   return lines.size();
+}
+
+// Reads the UInt64-headed arrays of a .vtu's raw appended block.
+std::vector<std::string> appended_arrays(const std::string& text) {
+  const std::size_t start = text.find("<AppendedData encoding=\"raw\">");
+  EXPECT_NE(start, std::string::npos);
+  std::size_t at = text.find('_', start) + 1;
+  std::vector<std::string> arrays;
+  const std::size_t end = text.rfind("</AppendedData>");
+  while (at + 8 <= end) {
+    std::uint64_t size = 0;
+    for (int b = 7; b >= 0; --b) size = size << 8 | static_cast<unsigned char>(text[at + b]);
+    if (at + 8 + size > end) break;
+    arrays.push_back(text.substr(at + 8, size));
+    at += 8 + size;
+  }
+  return arrays;
 }
 
 // Two tets sharing a face, with markers, two regions (-10 and 7) and boundary faces.
@@ -90,6 +108,26 @@ TEST(vtk_format, no_markers_with_B_and_no_attributes_without_A) {
   EXPECT_NE(text.find("radius_edge_ratio"), std::string::npos);
 }
 
+TEST(vtk_format, flat_tet_ratio_is_the_largest_double_in_vtk_and_inf_in_vtu) {
+  MeshData m;
+  m.points = {0, 0, 0, 1, 0, 0, 0, 1, 0, 1, 1, 0};
+  m.tets = {0, 1, 2, 3};
+  io::WriteOptions w;
+  const std::string path = surface_test::temp_path("flat.vtk");
+  io::write_vtk(path, m, w);
+  const auto lines = lines_of(surface_test::slurp(path));
+  const std::size_t ratio = index_of(lines, "radius_edge_ratio 1 1 double");
+  EXPECT_EQ(lines[ratio + 1], "1.7976931348623157e+308");  // VTK's legacy reader fails on "inf"
+  EXPECT_EQ(lines[ratio + 3], "0");                        // min_dihedral_angle
+  const std::string vtu = surface_test::temp_path("flat.vtu");
+  io::write_vtu(vtu, m, w);
+  const auto arrays = appended_arrays(surface_test::slurp(vtu));
+  ASSERT_EQ(arrays.size(), 6u);  // ratio, dihedral, points, connectivity, offsets, types
+  double value = 0;
+  std::memcpy(&value, arrays[0].data(), sizeof value);
+  EXPECT_EQ(value, std::numeric_limits<double>::infinity());
+}
+
 TEST(vtk_format, second_order_node_orders) {
   // Our -o2 node 4 + k is the midpoint of kSecondOrderEdges[k]; VTK and gmsh want their own.
   const auto vtk = io::tet10_order(io::kVtkQuadraticTetEdges);
@@ -100,27 +138,11 @@ TEST(vtk_format, second_order_node_orders) {
   EXPECT_EQ(gmsh, gmsh_expected);
   for (int i = 0; i < 6; ++i) {  // each maps to the same edge
     const int k = vtk[4 + i] - 4;
-    const int a = tetmesh::output::kSecondOrderEdges[k][0], b = tetmesh::output::kSecondOrderEdges[k][1];
+    const int a = tetmesh::output::kSecondOrderEdges[k][0],
+              b = tetmesh::output::kSecondOrderEdges[k][1];
     EXPECT_TRUE((a == io::kVtkQuadraticTetEdges[i][0] && b == io::kVtkQuadraticTetEdges[i][1]) ||
                 (b == io::kVtkQuadraticTetEdges[i][0] && a == io::kVtkQuadraticTetEdges[i][1]));
   }
-}
-
-// Reads the UInt64-headed arrays of a .vtu's raw appended block.
-std::vector<std::string> appended_arrays(const std::string& text) {
-  const std::size_t start = text.find("<AppendedData encoding=\"raw\">");
-  EXPECT_NE(start, std::string::npos);
-  std::size_t at = text.find('_', start) + 1;
-  std::vector<std::string> arrays;
-  const std::size_t end = text.rfind("</AppendedData>");
-  while (at + 8 <= end) {
-    std::uint64_t size = 0;
-    for (int b = 7; b >= 0; --b) size = size << 8 | static_cast<unsigned char>(text[at + b]);
-    if (at + 8 + size > end) break;
-    arrays.push_back(text.substr(at + 8, size));
-    at += 8 + size;
-  }
-  return arrays;
 }
 
 TEST(vtu_format, appended_raw_arrays_in_declared_order) {

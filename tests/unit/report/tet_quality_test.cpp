@@ -40,7 +40,8 @@ TEST(TetQuality, CornerTetHasRightAnglesAtTheCorner) {
   EXPECT_NEAR(q.radius_edge_ratio, std::sqrt(3.0) / 2, 1e-12);
   // Edges (0,1) (0,2) (0,3) meet the corner: 90 degrees; the others acos(1/sqrt 3).
   for (int e = 0; e < 3; ++e) EXPECT_NEAR(q.dihedrals[e], 90.0, 1e-9) << e;
-  for (int e = 3; e < 6; ++e) EXPECT_NEAR(q.dihedrals[e], std::acos(1 / std::sqrt(3.0)) * kDeg, 1e-9);
+  for (int e = 3; e < 6; ++e)
+    EXPECT_NEAR(q.dihedrals[e], std::acos(1 / std::sqrt(3.0)) * kDeg, 1e-9);
   EXPECT_NEAR(q.min_dihedral, 54.735610317245346, 1e-9);
   EXPECT_NEAR(q.max_dihedral, 90.0, 1e-9);
 }
