@@ -31,6 +31,12 @@ for p in "${programs[@]}"; do
 done
 "$prefix/bin/tetmesh" -v | grep -qx "tetmesh $version.*" || fail "installed tetmesh -v is not $version"
 
+# 0.x: another minor version may change the API, so the version file refuses it.
+for want in 0.2 1.0; do
+  answer=$(cmake -Dwant=$want -DCMAKE_PREFIX_PATH="$prefix" -P "$here/version_check.cmake" 2>&1)
+  [ "$answer" = refused ] || fail "find_package(tetmesh $want) did not refuse version $version: $answer"
+done
+
 build_consumer "$here/consumer" "$scratch/consumer" "$prefix" "$cxx" "$generator"
 "$scratch/consumer/consumer" || fail "the consumer's checks failed"
 
