@@ -4,6 +4,7 @@
 #   P/bin/tetmesh, tetcheck, tetdiff the programs
 #   P/lib/cmake/tetmesh/             tetmeshConfig.cmake: find_package(tetmesh 0.1) gives
 #                                    tetmesh::tetmesh and tetmesh::compat (`#include "tetgen.h"`)
+#   P/share/doc/tetmesh/copyright    the license
 # Included from the root CMakeLists.txt after every target is defined.
 include(CMakePackageConfigHelpers)
 
@@ -43,6 +44,10 @@ if(BUILD_SHARED_LIBS)
   set_target_properties(${TETMESH_PROGRAMS} PROPERTIES INSTALL_RPATH "$ORIGIN/${TETMESH_BIN_TO_LIB}")
 endif()
 install(TARGETS ${TETMESH_PROGRAMS} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT runtime)
+
+# Debian's place for the license (policy 12.5), used by the .deb as well.
+install(FILES ${PROJECT_SOURCE_DIR}/LICENSE DESTINATION ${CMAKE_INSTALL_DOCDIR} RENAME copyright
+        COMPONENT runtime)
 
 install(EXPORT tetmeshTargets
         NAMESPACE tetmesh::

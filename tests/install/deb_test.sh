@@ -35,7 +35,7 @@ for p in "${programs[@]}"; do
 done
 for f in usr/include/tetmesh/tetrahedralize.h \
          usr/include/tetmesh/compat/tetgen.h "usr/$libdir/libtetmesh.a" \
-         "usr/$libdir/cmake/tetmesh/tetmeshConfig.cmake"; do
+         "usr/$libdir/cmake/tetmesh/tetmeshConfig.cmake" usr/share/doc/tetmesh/copyright; do
   [ -e "$root/$f" ] || fail "$f is not in the package"
 done
 "$root/usr/bin/tetmesh" -v | grep -qx "tetmesh $version.*" || fail "usr/bin/tetmesh -v is not $version"
