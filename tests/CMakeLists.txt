@@ -59,7 +59,9 @@ elseif(NOT TETMESH_FUZZ)
   if(NOT TETMESH_SANITIZE)  # the module is not built with sanitizers (python/CMakeLists.txt)
     add_subdirectory(python)
   endif()
-  add_subdirectory(install)
+  if(NOT TETMESH_SANITIZE)  # consumers of an ASan-built libtetmesh.a would need -fsanitize too
+    add_subdirectory(install)
+  endif()
   if(TETMESH_VERIFY)
     add_subdirectory(bench)
     add_subdirectory(differential)
@@ -69,4 +71,16 @@ endif()
 
 if(TETMESH_FUZZ)
   add_subdirectory(fuzz)
+endif()
+
+if(TARGET unit_reentrancy)
+  # The decimal-comma locale CommaLocale.* loads through LOCPATH, compiled once with localedef
+  # (its sources come with Debian's `locales`, which tools/setup installs).
+  set(locale_dir ${CMAKE_BINARY_DIR}/tests/locales)
+  add_custom_command(OUTPUT ${locale_dir}/de_DE.UTF-8/LC_NUMERIC
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${locale_dir}
+    COMMAND localedef -i de_DE -f UTF-8 ${locale_dir}/de_DE.UTF-8
+    COMMENT "Compiling the de_DE.UTF-8 locale for the CommaLocale tests")
+  add_custom_target(tetmesh_comma_locale DEPENDS ${locale_dir}/de_DE.UTF-8/LC_NUMERIC)
+  add_dependencies(unit_reentrancy tetmesh_comma_locale)
 endif()

@@ -1,8 +1,8 @@
 // A host program's C locale does not reach the library: with LC_ALL=de_DE.UTF-8 (decimal comma)
 // switches still parse "1.5" as 1.5, and the -V report and files are those of the "C" locale.
 // setlocale is process-wide, so a library that formatted or parsed through it would also race
-// with any thread changing it. The locale is compiled with localedef into the build tree
-// (tools/setup installs Debian's `locales`), so the test needs no system-wide configuration.
+// with any thread changing it. The locale is compiled by the build with localedef into the
+// build tree (tools/setup installs Debian's `locales`): no system-wide configuration needed.
 #include <gtest/gtest.h>
 
 #include <clocale>
@@ -26,20 +26,16 @@ constexpr const char* kCommaLocale = "de_DE.UTF-8";
 class CommaLocale : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
+    // Compiled by the build (tests/CMakeLists.txt: localedef into the build tree).
     const fs::path dir = fs::path(TETMESH_BINARY_DIR) / "tests" / "locales";
-    if (!fs::exists(dir / kCommaLocale / "LC_NUMERIC")) {
-      fs::create_directories(dir);
-      const std::string command = "localedef -i de_DE -f UTF-8 '" + (dir / kCommaLocale).string() +
-                                  "' >/dev/null 2>&1";
-      std::system(command.c_str());  // checked below: setlocale fails without it
-    }
     ::setenv("LOCPATH", dir.c_str(), 1);
   }
   void TearDown() override { std::setlocale(LC_ALL, "C"); }
 
   static void use_comma_locale() {
     ASSERT_NE(std::setlocale(LC_ALL, kCommaLocale), nullptr)
-        << kCommaLocale << " cannot be loaded (localedef from Debian's locales package)";
+        << kCommaLocale << " cannot be loaded from " << std::getenv("LOCPATH")
+        << " (target tetmesh_comma_locale: localedef, Debian's locales package)";
     char text[16];
     std::snprintf(text, sizeof text, "%g", 0.5);
     ASSERT_STREQ(text, "0,5");  // the locale really has a decimal comma
