@@ -1,5 +1,6 @@
 #include "cross_check.h"
 
+#include <cctype>
 #include <exception>
 #include <filesystem>
 
@@ -9,6 +10,7 @@
 #include "side_run.h"
 #include "switch_map.h"
 #include "tetmesh/error.h"
+#include "tetmesh/io.h"
 #include "tetmesh/options.h"
 #include "tetverify/verify_mesh.h"
 
@@ -94,6 +96,30 @@ SideSummary summarize(const SideRun& run, bool is_tetmesh) {
   return s;
 }
 
+// tetgen reads no gmsh .msh: it gets what tetmesh read from it, written as a TetGen file (the
+// PLC as .smesh with -p, else the points as .node) in the scratch folder. "" for other inputs.
+std::string tetgen_copy_of_msh(const std::string& input, const tetmesh::MeshData& in,
+                               const tetmesh::Options& options, const std::string& scratch) {
+  std::filesystem::path path(input);
+  std::string ext = path.extension().string();
+  for (char& ch : ext) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+  if (ext != ".msh") return "";
+  std::filesystem::create_directories(scratch + "/tetgen-input");
+  tetmesh::io::WriteOptions w;
+  w.first_number = 1;
+  std::string out = scratch + "/tetgen-input/" + path.stem().string();
+  if (options.plc) {
+    tetmesh::MeshData plc;
+    plc.points = in.points;
+    plc.facets = in.facets;
+    plc.facet_markers = in.facet_markers;
+    tetmesh::io::write_smesh(out + ".smesh", plc, w);
+    return out + ".smesh";
+  }
+  tetmesh::io::write_node(out + ".node", in, w);
+  return out + ".node";
+}
+
 }  // namespace
 
 const char* to_string(Status s) {
@@ -132,7 +158,13 @@ Row cross_check(const std::string& input, const std::string& switches, const Cro
 
   SideRun ours = run_side("tetmesh", c.tetmesh_program, mapped.tetmesh, input, c.scratch + "/tetmesh",
                           c.timeout_seconds);
-  SideRun ref = run_side("tetgen", c.tetgen_program, mapped.tetgen, input, c.scratch + "/tetgen",
+  std::string tetgen_input = tetgen_copy_of_msh(input, in, options, c.scratch);
+  if (!tetgen_input.empty())
+    row.notes.push_back("tetgen reads no .msh: it meshed tetmesh's reading of it, as " +
+                        std::filesystem::path(tetgen_input).filename().string());
+  else
+    tetgen_input = input;
+  SideRun ref = run_side("tetgen", c.tetgen_program, mapped.tetgen, tetgen_input, c.scratch + "/tetgen",
                          c.timeout_seconds);
   row.tetmesh = summarize(ours, true);
   row.tetgen = summarize(ref, false);
