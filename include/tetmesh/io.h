@@ -103,9 +103,9 @@ FileFormat format_of(const std::string& path);
 
 // Reads the file by its extension. A TetGen mesh part (.node .ele .face .edge .neigh .vol)
 // reads the whole mesh of that name: xxx.node, then each of xxx.ele, .face, .edge, .neigh,
-// .vol that exists. .poly .smesh .off .ply .stl .mesh read as read_poly ... read_medit.
-// Throws Error{Usage} for an extension it cannot read (.var, .msh, unknown), Error{Io/Input}
-// from the readers.
+// .vol that exists. .poly .smesh .off .ply .stl .mesh .msh read as read_poly ... read_medit,
+// read_msh (a .msh is read as gmsh's and written as Gid's). Throws Error{Usage} for an
+// extension it cannot read (.var, .vtk, .vtu, unknown), Error{Io/Input} from the readers.
 MeshData read_by_extension(const std::string& path);
 
 // Writes `m` in the format of the extension: .node .ele .face .edge .neigh .vol .poly .smesh

@@ -103,7 +103,9 @@ MeshData read_by_extension(const std::string& path) {
       read_medit(path, m);
       break;
     case FileFormat::Gid:
-      throw Error(ErrorKind::Usage, path + ": .msh files (Gid) can be written but not read");
+      // .msh is written as Gid's but read as gmsh's (2.2 / 4.1), which is what tools make.
+      read_msh(path, m);
+      break;
     case FileFormat::Vtk:
     case FileFormat::Vtu:
       throw Error(ErrorKind::Usage, path + ": VTK files can be written but not read");

@@ -30,6 +30,12 @@ int read_tags(MshCursor& c, int ntags) {
   return marker_of(physical, elementary);
 }
 
+std::uint64_t element_number(MshCursor& c) {
+  int v = c.integer("element number");
+  if (v < 0) c.fail("element number " + std::to_string(v) + " is negative");
+  return static_cast<std::uint64_t>(v);
+}
+
 int checked_tag_count(MshCursor& c, int ntags) {
   if (ntags < 0) c.fail("negative number of tags " + std::to_string(ntags));
   return ntags;
@@ -57,7 +63,7 @@ void read_msh2_elements(MshCursor& c, MshMesh& mesh) {
   std::uint64_t nodes[10];
   if (!c.binary()) {
     for (std::uint64_t i = 0; i < n; ++i) {
-      int tag = c.integer("element number");
+      std::uint64_t tag = element_number(c);
       std::size_t at = c.last();
       int type = c.integer("element type");
       int ntags = checked_tag_count(c, c.integer("number of tags"));
@@ -70,7 +76,7 @@ void read_msh2_elements(MshCursor& c, MshMesh& mesh) {
         c.skip_values(static_cast<std::uint64_t>(k), 4, "node tag");
       } else {
         for (int j = 0; j < k; ++j) nodes[j] = node_tag(c);
-        mesh.add_element(keep, static_cast<std::uint64_t>(tag), nodes, marker, at);
+        mesh.add_element(keep, tag, nodes, marker, at);
       }
     }
     return;
@@ -97,11 +103,11 @@ void read_msh2_elements(MshCursor& c, MshMesh& mesh) {
       c.skip_values(ints * static_cast<std::uint64_t>(run), 4, "a skipped element");
     } else {
       for (int e = 0; e < run; ++e) {
-        int tag = c.integer("element number");
+        std::uint64_t tag = element_number(c);
         std::size_t start = c.last();
         int marker = read_tags(c, ntags);
         for (int j = 0; j < k; ++j) nodes[j] = node_tag(c);
-        mesh.add_element(keep, static_cast<std::uint64_t>(tag), nodes, marker, start);
+        mesh.add_element(keep, tag, nodes, marker, start);
       }
     }
     done += static_cast<std::uint64_t>(run);

@@ -33,6 +33,10 @@ TEST(by_extension, reads_each_input_format) {
   EXPECT_EQ(io::read_by_extension(kData + "tet_binary.stl").facets.size(), 4u);
   EXPECT_EQ(io::read_by_extension(kData + "tet_le.ply").facets.size(), 4u);
   EXPECT_EQ(io::read_by_extension(kData + "tet.mesh").num_tets(), 1u);
+  // .msh reads as gmsh's (it is written as Gid's).
+  EXPECT_EQ(io::read_by_extension(std::string(TETMESH_SOURCE_DIR) + "/corpora/gmsh/box_v41.msh")
+                .num_tets(),
+            100u);
 }
 
 // Any part of a TetGen mesh reads the whole mesh of that name.

@@ -387,6 +387,8 @@ TEST(msh_format, element_errors) {
   EXPECT_NE(parse_error(kHead22 + kNodes22 + "$Elements\n1\n1 2 -1 1 2 3\n$EndElements\n")
                 .find("negative number of tags -1"),
             std::string::npos);
+  EXPECT_EQ(parse_error(kHead22 + kNodes22 + "$Elements\n1\n-1 2 0 1 2 3\n$EndElements\n"),
+            "bad.msh:13: element number -1 is negative");
 }
 
 TEST(msh_format, mixed_tetrahedra_are_refused) {
