@@ -96,21 +96,21 @@ void write_off(const std::string& path, const MeshData& m, const WriteOptions& w
 
 // --- By file extension (case-insensitive) -----------------------------------------------
 enum class FileFormat {
-  Node, Poly, Smesh, Ele, Face, Edge, Neigh, Vol, Var, Off, Ply, Stl, Medit, Gid, Vtk, Vtu,
-  Unknown
+  Node, Poly, Smesh, Ele, Face, Edge, Neigh, Vol, Var, Off, Ply, Stl, Medit,
+  Msh,  // gmsh: read_msh (2.2, 4.1) and write_gmsh (4.1); Gid's .msh only by write_gid
+  Vtk, Vtu, Unknown
 };
 FileFormat format_of(const std::string& path);
 
 // Reads the file by its extension. A TetGen mesh part (.node .ele .face .edge .neigh .vol)
 // reads the whole mesh of that name: xxx.node, then each of xxx.ele, .face, .edge, .neigh,
-// .vol that exists. .poly .smesh .off .ply .stl .mesh .msh read as read_poly ... read_medit,
-// read_msh (a .msh is read as gmsh's and written as Gid's). Throws Error{Usage} for an
-// extension it cannot read (.var, .vtk, .vtu, unknown), Error{Io/Input} from the readers.
+// .vol that exists. .poly .smesh .off .ply .stl .mesh .msh read as read_poly ... read_msh.
+// Throws Error{Usage} for an extension it cannot read (.var .vtk .vtu, unknown), Error{Io/Input}
+// from the readers.
 MeshData read_by_extension(const std::string& path);
 
 // Writes `m` in the format of the extension: .node .ele .face .edge .neigh .vol .poly .smesh
-// .off .mesh (Medit) .msh (Gid) .vtk .vtu (write_vtk, write_vtu). Throws Error{Usage} for one
-// it cannot write.
+// .off .mesh (Medit) .msh (gmsh 4.1) .vtk .vtu. Throws Error{Usage} for one it cannot write.
 void write_by_extension(const std::string& path, const MeshData& m, const WriteOptions& w);
 
 // --- Visualisation and exchange formats (tetmesh additions) ------------------------------

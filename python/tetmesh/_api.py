@@ -22,7 +22,8 @@ def _facet_fields(facets, markers):
     return fields
 
 
-def tetrahedralize(points, facets=None, *, switches="", holes=None, regions=None, markers=None):
+def tetrahedralize(points, facets=None, *, switches="", holes=None, regions=None, markers=None,
+                   progress=None):
     """Tetrahedralizes points (Delaunay) or a PLC, as `tetmesh -<switches>` would.
 
     points   (n,3) coordinates.
@@ -32,6 +33,10 @@ def tetrahedralize(points, facets=None, *, switches="", holes=None, regions=None
     switches TetGen switch string, e.g. "pq1.414a0.1", "pA", "nfe" (leading '-' optional).
     holes    (h,3) hole points; regions (r,5) x,y,z,attribute,max_volume or (r,4).
     markers  one boundary marker per facet (they become face_markers).
+    progress None, or progress(phase, fraction) called during the run (phases "delaunay",
+             "segments", "facets", "regions", "output"; fraction in [0, 1]); returning False
+             cancels it with tetmesh.Error(kind "cancelled"), an exception it raises stops the
+             run and propagates. Ctrl-C (KeyboardInterrupt) stops a run too.
     Returns a Mesh; its stats hold counts and the log lines. Raises tetmesh.Error (kind
     'usage', 'input', 'infeasible', ...), ValueError/TypeError for malformed arrays.
     The GIL is released while meshing, so threads can mesh in parallel.
@@ -41,7 +46,7 @@ def tetrahedralize(points, facets=None, *, switches="", holes=None, regions=None
     switches = str(switches)
     if facets is not None and "p" not in switches:
         switches = "p" + switches.lstrip("-")
-    out, log = _tetmesh._tetrahedralize(fields, switches)
+    out, log = _tetmesh._tetrahedralize(fields, switches, progress)
     mesh = Mesh._from_fields(out)
     mesh.stats = {
         "points": len(mesh.points), "tets": len(mesh.tets), "faces": len(mesh.faces),
@@ -94,17 +99,17 @@ def read(path):
 
     .node .ele .face .edge .neigh .vol: the TetGen mesh of that name (xxx.node and each of
     xxx.ele/.face/.edge/.neigh/.vol that exists); .poly .smesh: a PLC; .off .ply .stl: a
-    surface (one facet per polygon); .mesh: Medit. Indices come back 0-based; first_number
-    records the file's numbering. Raises tetmesh.Error (kind 'io' or 'input').
+    surface (one facet per polygon); .mesh: Medit; .msh: gmsh 2.2/4.1. Indices come back
+    0-based; first_number records the file's numbering. Raises tetmesh.Error (kind 'io' or 'input').
     """
     return Mesh._from_fields(_tetmesh._read(str(path)))
 
 
 def write(path, mesh, *, first_number=None, markers=True, command_line="python"):
     """Writes a Mesh in the format of the file extension: .node .ele .face .edge .neigh .vol
-    .poly .smesh .off .mesh (Medit) .msh (Gid) .vtk .vtu (VTK, with tet quality arrays). Items
-    are numbered from first_number (default: the mesh's, 0 for meshes made in Python);
-    markers=False drops marker columns (switch B)."""
+    .poly .smesh .off .mesh (Medit) .msh (gmsh 4.1) .vtk .vtu (VTK, with tet quality arrays).
+    TetGen files number items from first_number (default: the mesh's, 0 for meshes made in
+    Python); markers=False drops the marker columns (switch B)."""
     if first_number is None:
         first_number = mesh.first_number
     _tetmesh._write(str(path), mesh._fields(), int(first_number), bool(markers), str(command_line))

@@ -18,7 +18,7 @@ constexpr Extension kExtensions[] = {
     {".ele", FileFormat::Ele},     {".face", FileFormat::Face}, {".edge", FileFormat::Edge},
     {".neigh", FileFormat::Neigh}, {".vol", FileFormat::Vol},   {".var", FileFormat::Var},
     {".off", FileFormat::Off},     {".ply", FileFormat::Ply},   {".stl", FileFormat::Stl},
-    {".mesh", FileFormat::Medit},  {".msh", FileFormat::Gid},   {".vtk", FileFormat::Vtk},
+    {".mesh", FileFormat::Medit},  {".msh", FileFormat::Msh},   {".vtk", FileFormat::Vtk},
     {".vtu", FileFormat::Vtu},
 };
 
@@ -86,6 +86,9 @@ MeshData read_by_extension(const std::string& path) {
     case FileFormat::Smesh:
       read_smesh(path, m);
       break;
+    case FileFormat::Vtk:
+    case FileFormat::Vtu:
+      throw Error(ErrorKind::Usage, path + ": VTK files can be written but not read");
     case FileFormat::Var:
       throw Error(ErrorKind::Usage, path +
                                         ": a .var file holds constraints of a PLC; read the "
@@ -102,13 +105,9 @@ MeshData read_by_extension(const std::string& path) {
     case FileFormat::Medit:
       read_medit(path, m);
       break;
-    case FileFormat::Gid:
-      // .msh is written as Gid's but read as gmsh's (2.2 / 4.1), which is what tools make.
+    case FileFormat::Msh:
       read_msh(path, m);
       break;
-    case FileFormat::Vtk:
-    case FileFormat::Vtu:
-      throw Error(ErrorKind::Usage, path + ": VTK files can be written but not read");
     case FileFormat::Unknown:
       unknown(path, "read");
   }
@@ -147,8 +146,8 @@ void write_by_extension(const std::string& path, const MeshData& m, const WriteO
     case FileFormat::Medit:
       write_medit(path, m, w);
       break;
-    case FileFormat::Gid:
-      write_gid(path, m, w);
+    case FileFormat::Msh:
+      write_gmsh(path, m, w);
       break;
     case FileFormat::Vtk:
       write_vtk(path, m, w);

@@ -46,3 +46,11 @@ def module_is_from_build():
     built = os.environ.get("TETMESH_PYTHON_DIR")
     assert built, "TETMESH_PYTHON_DIR is not set (run the tests through ctest)"
     return Path(tetmesh.__file__).resolve().is_relative_to(Path(built).resolve())
+
+
+def tet_rows(tets, attributes=None):
+    """Tets (with their attributes) as sorted rows: gmsh files group tets by region."""
+    rows = np.asarray(tets, dtype=float)
+    if attributes is not None:
+        rows = np.hstack([rows, np.asarray(attributes, dtype=float).reshape(len(rows), -1)])
+    return rows[np.lexsort(rows.T[::-1])]

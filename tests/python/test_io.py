@@ -3,7 +3,7 @@ import numpy as np
 import pytest
 
 import tetmesh
-from helpers import CUBE_POINTS, CUBE_QUADS, DATA, random_points, two_boxes
+from helpers import CUBE_POINTS, CUBE_QUADS, DATA, random_points, tet_rows, two_boxes
 
 # Every format the library reads, with what the file holds.
 READ_CASES = [
@@ -19,6 +19,7 @@ READ_CASES = [
     ("tet_ascii.stl", 4, 4),
     ("tet_binary.stl", 4, 4),
 ]
+GMSH = DATA.parent.parent / "corpora" / "gmsh"
 
 
 @pytest.mark.parametrize("name,points,facets", READ_CASES)
@@ -29,6 +30,18 @@ def test_read_every_input_format(name, points, facets):
     for facet in m.facets:
         for polygon in facet:
             assert all(0 <= i < points for i in polygon)
+
+
+@pytest.mark.parametrize("name", ["box_v22.msh", "box_v22_bin.msh", "box_v41.msh",
+                                  "box_v41_bin.msh"])
+def test_read_gmsh(name):
+    m = tetmesh.read(GMSH / name)
+    assert len(m.points) > 8 and len(m.tets) > 0 and len(m.facets) > 0
+    # Same mesh in every version; ascii files round the binary files' coordinates.
+    reference = tetmesh.read(GMSH / ("box_v41_bin.msh" if "bin" in name else "box_v41.msh"))
+    np.testing.assert_array_equal(m.points, reference.points)
+    np.testing.assert_array_equal(m.tets, reference.tets)
+    assert tetmesh.check(m)["passed"]
 
 
 def test_read_then_mesh_a_poly():
@@ -86,7 +99,7 @@ def test_plc_round_trip_poly_and_smesh(tmp_path):
         fields_equal(back, plc, ("points", "facet_markers", "holes", "regions"))
 
 
-def test_medit_off_gid_vol(tmp_path):
+def test_medit_off_gmsh_vol(tmp_path):
     points, facets = two_boxes()
     mesh = tetmesh.tetrahedralize(points, facets, switches="pAQ",
                                   regions=[[1, 1, 0.5, 1, -1], [1, 1, 1.5, 2, -1]])
@@ -100,9 +113,11 @@ def test_medit_off_gid_vol(tmp_path):
     np.testing.assert_array_equal(off.points, mesh.points)
     assert [f[0] for f in off.facets] == mesh.faces.tolist()
 
-    tetmesh.write(tmp_path / "m.msh", mesh)
-    text = (tmp_path / "m.msh").read_text()
-    assert "Tetrahedra" in text or "tetrahedra" in text.lower()
+    tetmesh.write(tmp_path / "m.msh", mesh)  # gmsh 4.1, read back by the gmsh reader
+    msh = tetmesh.read(tmp_path / "m.msh")
+    np.testing.assert_array_equal(msh.points, mesh.points)
+    np.testing.assert_array_equal(tet_rows(msh.tets, msh.tet_attributes),
+                                  tet_rows(mesh.tets, mesh.tet_attributes))
 
     mesh.tet_volumes = np.full(len(mesh.tets), 0.5)
     tetmesh.write(tmp_path / "v.node", mesh)
@@ -122,3 +137,28 @@ def test_write_refuses_unknown_and_read_only_formats(tmp_path):
 def test_extensions_are_case_insensitive(tmp_path):
     (tmp_path / "T.STL").write_bytes((DATA / "tet_ascii.stl").read_bytes())
     assert tetmesh.read(tmp_path / "T.STL").points.shape == (4, 3)
+
+
+def test_vtk_and_vtu_read_by_vtk(tmp_path):
+    import vtk
+    from vtk.util.numpy_support import vtk_to_numpy
+
+    points, facets = two_boxes()
+    mesh = tetmesh.tetrahedralize(points, facets, switches="pAQ",
+                                  regions=[[1, 1, 0.5, 1, -1], [1, 1, 1.5, 2, -1]])
+    for ext, reader in ((".vtk", vtk.vtkUnstructuredGridReader),
+                        (".vtu", vtk.vtkXMLUnstructuredGridReader)):
+        path = tmp_path / ("m" + ext)
+        tetmesh.write(path, mesh)
+        r = reader()
+        r.SetFileName(str(path))
+        r.Update()
+        grid = r.GetOutput()
+        np.testing.assert_array_equal(vtk_to_numpy(grid.GetPoints().GetData()), mesh.points)
+        cells = vtk_to_numpy(grid.GetCells().GetConnectivityArray()).reshape(-1, 4)
+        np.testing.assert_array_equal(cells, mesh.tets)
+        attr = vtk_to_numpy(grid.GetCellData().GetArray("region_attribute"))
+        np.testing.assert_array_equal(attr, mesh.tet_attributes[:, 0])
+        with pytest.raises(tetmesh.Error) as info:
+            tetmesh.read(path)
+        assert info.value.kind == "usage"

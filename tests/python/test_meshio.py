@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 import tetmesh
-from helpers import random_points, two_boxes
+from helpers import random_points, tet_rows, two_boxes
 
 
 def assert_same(a, b, names):
@@ -54,3 +54,12 @@ def test_from_meshio_then_mesh_again():
     assert tetmesh.check(back)["passed"]
     again = tetmesh.tetrahedralize(back.points, switches="Q")
     np.testing.assert_array_equal(again.tets, mesh.tets)
+
+
+@pytest.mark.parametrize("ext", [".vtu", ".vtk", ".msh"])
+def test_tetmesh_files_read_by_meshio(region_mesh, tmp_path, ext):
+    path = tmp_path / ("m" + ext)
+    tetmesh.write(path, region_mesh)
+    m = meshio.read(path)
+    np.testing.assert_array_equal(m.points, region_mesh.points)
+    np.testing.assert_array_equal(tet_rows(m.get_cells_type("tetra")), tet_rows(region_mesh.tets))

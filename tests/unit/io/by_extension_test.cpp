@@ -21,7 +21,9 @@ TEST(by_extension, format_of_is_case_insensitive) {
   EXPECT_EQ(io::format_of("a/b.1.node"), F::Node);
   EXPECT_EQ(io::format_of("PART.STL"), F::Stl);
   EXPECT_EQ(io::format_of("x.Mesh"), F::Medit);
-  EXPECT_EQ(io::format_of("x.msh"), F::Gid);
+  EXPECT_EQ(io::format_of("x.msh"), F::Msh);
+  EXPECT_EQ(io::format_of("x.VTU"), F::Vtu);
+  EXPECT_EQ(io::format_of("x.vtk"), F::Vtk);
   EXPECT_EQ(io::format_of("x.node.bak"), F::Unknown);
   EXPECT_EQ(io::format_of("node"), F::Unknown);
 }
@@ -33,10 +35,8 @@ TEST(by_extension, reads_each_input_format) {
   EXPECT_EQ(io::read_by_extension(kData + "tet_binary.stl").facets.size(), 4u);
   EXPECT_EQ(io::read_by_extension(kData + "tet_le.ply").facets.size(), 4u);
   EXPECT_EQ(io::read_by_extension(kData + "tet.mesh").num_tets(), 1u);
-  // .msh reads as gmsh's (it is written as Gid's).
-  EXPECT_EQ(io::read_by_extension(std::string(TETMESH_SOURCE_DIR) + "/corpora/gmsh/box_v41.msh")
-                .num_tets(),
-            100u);
+  const std::string gmsh = std::string(TETMESH_SOURCE_DIR) + "/corpora/gmsh/";
+  EXPECT_EQ(io::read_by_extension(gmsh + "box_v41.msh").num_tets(), 100u);
 }
 
 // Any part of a TetGen mesh reads the whole mesh of that name.
