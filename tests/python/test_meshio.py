@@ -63,3 +63,16 @@ def test_tetmesh_files_read_by_meshio(region_mesh, tmp_path, ext):
     m = meshio.read(path)
     np.testing.assert_array_equal(m.points, region_mesh.points)
     np.testing.assert_array_equal(tet_rows(m.get_cells_type("tetra")), tet_rows(region_mesh.tets))
+
+
+def test_second_order_tets_follow_meshio_node_order():
+    mesh = tetmesh.tetrahedralize(random_points(30, seed=22), switches="o2Q")
+    assert mesh.tets.shape[1] == 10
+    m = mesh.to_meshio()
+    cells = m.get_cells_type("tetra10")
+    # meshio's (VTK's) tetra10: corners, then the midpoints of (0,1) (1,2) (2,0) (0,3) (1,3) (2,3).
+    p = m.points
+    for k, (a, b) in enumerate([(0, 1), (1, 2), (2, 0), (0, 3), (1, 3), (2, 3)]):
+        np.testing.assert_allclose(p[cells[:, 4 + k]], (p[cells[:, a]] + p[cells[:, b]]) / 2)
+    back = tetmesh.from_meshio(m)
+    np.testing.assert_array_equal(back.tets, mesh.tets)

@@ -44,8 +44,9 @@ def test_run_after_cancel_is_unaffected():
     pts = random_points(300, seed=20)
     with pytest.raises(tetmesh.Error):
         tetmesh.tetrahedralize(pts, progress=lambda phase, f: False)
-    np.testing.assert_array_equal(tetmesh.tetrahedralize(pts, switches="Q").tets,
-                                  tetmesh.tetrahedralize(pts, switches="Q", progress=lambda *a: True).tets)
+    plain = tetmesh.tetrahedralize(pts, switches="Q")
+    watched = tetmesh.tetrahedralize(pts, switches="Q", progress=lambda *a: True)
+    np.testing.assert_array_equal(plain.tets, watched.tets)
 
 
 def test_ctrl_c_stops_a_run():

@@ -25,7 +25,9 @@ def test_point_set_delaunay():
     assert len(mesh.faces) > 0 and mesh.faces.shape[1] == 3
     assert len(mesh.point_markers) == 200
     assert mesh.stats["tets"] == len(mesh.tets) and mesh.stats["points"] == 200
-    assert any("tetrahedra" in line.lower() or "points" in line.lower() for line in mesh.stats["log"])
+    log = mesh.stats["log"]
+    assert log and all(isinstance(line, str) for line in log)
+    assert any("tetrahedra" in line.lower() for line in log), log
 
 
 def test_cube_corners_volume_is_one():
