@@ -21,8 +21,8 @@ void check_fits(const MshCursor& c, std::uint64_t count, std::uint64_t values, s
                 std::size_t at, const char* what) {
   std::uint64_t room = c.remaining() / (values * min_bytes(c, bytes));
   if (count > room)
-    c.fail_at(at, "a block of " + std::to_string(count) + " " + what +
-                      " runs past the end of the file");
+    c.fail_at(
+        at, "a block of " + std::to_string(count) + " " + what + " runs past the end of the file");
 }
 
 }  // namespace
@@ -92,8 +92,8 @@ void read_msh4_nodes(MshCursor& c, MshMesh& mesh) {
     total += n;
   }
   if (total != declared)
-    c.fail_at(header, "$Nodes declares " + std::to_string(declared) + " nodes but its blocks hold " +
-                          std::to_string(total));
+    c.fail_at(header, "$Nodes declares " + std::to_string(declared) +
+                          " nodes but its blocks hold " + std::to_string(total));
   mesh.finish_nodes();
 }
 

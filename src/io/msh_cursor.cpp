@@ -11,7 +11,9 @@
 namespace tetmesh::io {
 namespace {
 
-bool is_space(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\n' || c == '\f' || c == '\v'; }
+bool is_space(char c) {
+  return c == ' ' || c == '\t' || c == '\r' || c == '\n' || c == '\f' || c == '\v';
+}
 
 // A token quoted in a message, cut short so that a binary blob cannot flood it.
 std::string quoted(std::string_view token) {
@@ -36,8 +38,8 @@ std::string MshCursor::where(std::size_t offset) const {
   offset = std::min(offset, data_.size());
   if (binary_) return name_ + ": byte " + std::to_string(offset);
   // The end of a file that ends with a newline is on its last line, not a line after it.
-  std::size_t upto = offset == data_.size() && offset > 0 && data_[offset - 1] == '\n' ? offset - 1
-                                                                                      : offset;
+  std::size_t upto =
+      offset == data_.size() && offset > 0 && data_[offset - 1] == '\n' ? offset - 1 : offset;
   long long line = 1 + std::count(data_.begin(), data_.begin() + upto, '\n');
   return name_ + ":" + std::to_string(line);
 }
@@ -81,8 +83,8 @@ bool MshCursor::skip_past(std::string_view text) {
 std::uint64_t MshCursor::binary_unsigned(std::size_t bytes, const char* what) {
   last_ = pos_;
   if (bytes > remaining())
-    fail(std::string("file ends inside ") + what + " (needs " + std::to_string(bytes) +
-         " bytes, " + std::to_string(remaining()) + " left)");
+    fail(std::string("file ends inside ") + what + " (needs " + std::to_string(bytes) + " bytes, " +
+         std::to_string(remaining()) + " left)");
   std::uint64_t v = 0;
   for (std::size_t i = 0; i < bytes; ++i) {
     std::size_t k = endian_ == Endian::Little ? bytes - 1 - i : i;
@@ -104,7 +106,8 @@ long long MshCursor::ascii_integer(const char* what) {
   std::string_view t = token(what);
   long long v = 0;
   auto [p, ec] = std::from_chars(t.data(), t.data() + t.size(), v);
-  if (ec == std::errc::result_out_of_range) fail(std::string(what) + " " + quoted(t) + " is out of range");
+  if (ec == std::errc::result_out_of_range)
+    fail(std::string(what) + " " + quoted(t) + " is out of range");
   if (ec != std::errc() || p != t.data() + t.size())
     fail(std::string("expected ") + what + " (an integer), found " + quoted(t));
   return v;

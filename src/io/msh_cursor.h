@@ -42,9 +42,9 @@ class MshCursor {
   std::uint32_t raw_u32(Endian endian, const char* what);
 
   // --- numbers: ascii tokens, or binary values once set_binary was called -----------------
-  int integer(const char* what);             // int (binary: 4 bytes)
-  std::uint64_t size(const char* what);      // size_t, never negative (binary: size_bytes)
-  double real(const char* what);             // finite double (binary: 8 bytes)
+  int integer(const char* what);         // int (binary: 4 bytes)
+  std::uint64_t size(const char* what);  // size_t, never negative (binary: size_bytes)
+  double real(const char* what);         // finite double (binary: 8 bytes)
   // Steps over `count` values of `bytes` bytes each (ascii: `count` tokens).
   void skip_values(std::uint64_t count, std::size_t bytes, const char* what);
 

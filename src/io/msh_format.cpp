@@ -83,8 +83,8 @@ void expect_end(MshCursor& c, std::string_view section) {
   std::string want = "$End" + std::string(section.substr(1));
   std::string_view got = c.token(want.c_str());
   if (got != want)
-    c.fail("expected " + want + ", found " + shown(got) +
-           " (a count in " + std::string(section) + " does not match its items)");
+    c.fail("expected " + want + ", found " + shown(got) + " (a count in " + std::string(section) +
+           " does not match its items)");
 }
 
 }  // namespace
@@ -108,15 +108,19 @@ void parse_msh(std::string_view text, const std::string& name, MeshData& m) {
     } else if (s == "$Nodes") {
       if (mesh.have_nodes()) c.fail("a second $Nodes section");
       if (binary_data) c.end_line("$Nodes");
-      if (h.version == 2) read_msh2_nodes(c, mesh);
-      else read_msh4_nodes(c, mesh);
+      if (h.version == 2)
+        read_msh2_nodes(c, mesh);
+      else
+        read_msh4_nodes(c, mesh);
     } else if (s == "$Elements") {
       if (!mesh.have_nodes()) c.fail("$Elements before $Nodes: elements refer to nodes");
       if (have_elements) c.fail("a second $Elements section");
       have_elements = true;
       if (binary_data) c.end_line("$Elements");
-      if (h.version == 2) read_msh2_elements(c, mesh);
-      else read_msh4_elements(c, mesh, blocks);
+      if (h.version == 2)
+        read_msh2_elements(c, mesh);
+      else
+        read_msh4_elements(c, mesh, blocks);
     } else if (s == "$Entities" && h.version == 4) {
       if (binary_data) c.end_line("$Entities");
       read_msh4_entities(c, physical);
@@ -124,8 +128,7 @@ void parse_msh(std::string_view text, const std::string& name, MeshData& m) {
       // $PhysicalNames, $Comments, $Periodic, $NodeData ...: not used. Their end is found by
       // its name, which also steps over binary data.
       std::string end = "$End" + std::string(s.substr(1));
-      if (!c.skip_past(end))
-        c.fail_at(at, "section " + shown(s) + " has no " + end + " line");
+      if (!c.skip_past(end)) c.fail_at(at, "section " + shown(s) + " has no " + end + " line");
       continue;
     }
     expect_end(c, s);
@@ -136,8 +139,10 @@ void parse_msh(std::string_view text, const std::string& name, MeshData& m) {
   for (const MshBlock& b : blocks) {
     auto it = physical.find({b.dim, b.entity});
     if (it == physical.end()) continue;
-    if (b.tets) mesh.set_tet_markers(b.begin, b.end, it->second);
-    else mesh.set_facet_markers(b.begin, b.end, it->second);
+    if (b.tets)
+      mesh.set_tet_markers(b.begin, b.end, it->second);
+    else
+      mesh.set_facet_markers(b.begin, b.end, it->second);
   }
   mesh.install(m);
 }

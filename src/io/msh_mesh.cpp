@@ -11,22 +11,31 @@ namespace {
 
 const char* kind_name(MshKeep kind) {
   switch (kind) {
-    case MshKeep::Triangle: return "triangle";
-    case MshKeep::Quadrangle: return "quadrangle";
-    case MshKeep::Tet4: return "tetrahedron";
-    case MshKeep::Tet10: return "10-node tetrahedron";
-    case MshKeep::Skip: break;
+    case MshKeep::Triangle:
+      return "triangle";
+    case MshKeep::Quadrangle:
+      return "quadrangle";
+    case MshKeep::Tet4:
+      return "tetrahedron";
+    case MshKeep::Tet10:
+      return "10-node tetrahedron";
+    case MshKeep::Skip:
+      break;
   }
   return "element";
 }
 
 int corners_of(MshKeep kind) {
   switch (kind) {
-    case MshKeep::Triangle: return 3;
+    case MshKeep::Triangle:
+      return 3;
     case MshKeep::Quadrangle:
-    case MshKeep::Tet4: return 4;
-    case MshKeep::Tet10: return 10;
-    case MshKeep::Skip: break;
+    case MshKeep::Tet4:
+      return 4;
+    case MshKeep::Tet10:
+      return 10;
+    case MshKeep::Skip:
+      break;
   }
   return 0;
 }
@@ -120,9 +129,9 @@ void MshMesh::add_element(MshKeep kind, std::uint64_t element_tag, const std::ui
     for (int c = 0; c < k; ++c)
       if (polygon.empty() || polygon.back() != index[c]) polygon.push_back(index[c]);
     while (polygon.size() > 1 && polygon.front() == polygon.back()) polygon.pop_back();
-    bool enough = polygon.size() >= 3 && std::any_of(polygon.begin() + 2, polygon.end(), [&](int v) {
-                    return v != polygon[0] && v != polygon[1];
-                  });
+    bool enough = polygon.size() >= 3 &&
+                  std::any_of(polygon.begin() + 2, polygon.end(),
+                              [&](int v) { return v != polygon[0] && v != polygon[1]; });
     if (!enough) fail("has fewer than 3 distinct nodes");
     Facet f;
     f.polygons.push_back(std::move(polygon));

@@ -32,8 +32,8 @@ class MshMesh {
 
   // --- elements ($Elements) --------------------------------------------------------------
   // `nodes` holds the element's node tags in gmsh order (3, 4, 4 or 10 of them, by `kind`).
-  void add_element(MshKeep kind, std::uint64_t element_tag, const std::uint64_t* nodes,
-                   int marker, std::size_t offset);
+  void add_element(MshKeep kind, std::uint64_t element_tag, const std::uint64_t* nodes, int marker,
+                   std::size_t offset);
   std::size_t num_facets() const { return facets_.size(); }
   std::size_t num_tets() const { return tet_markers_.size(); }
   // The markers of facets / tets [begin, end), for MSH 4.1 where they are known only once

@@ -10,8 +10,8 @@
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   tetmesh::MeshData m;
   try {
-    tetmesh::io::parse_msh(std::string_view(reinterpret_cast<const char*>(data), size),
-                           "fuzz.msh", m);
+    tetmesh::io::parse_msh(std::string_view(reinterpret_cast<const char*>(data), size), "fuzz.msh",
+                           m);
   } catch (const tetmesh::Error&) {
   }
   return 0;

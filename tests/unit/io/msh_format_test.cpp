@@ -35,9 +35,7 @@ class MshWriter {
   MshWriter& sz(std::uint64_t v) {
     return binary_ ? (bytes_.bits(v, size_bytes_), *this) : token(std::to_string(v));
   }
-  MshWriter& d(double v) {
-    return binary_ ? (bytes_.f64(v), *this) : token(io_double(v));
-  }
+  MshWriter& d(double v) { return binary_ ? (bytes_.f64(v), *this) : token(io_double(v)); }
   MshWriter& nl() { return binary_ ? *this : text("\n"); }
   std::string str() const { return bytes_.str(); }
 
@@ -293,7 +291,8 @@ TEST(msh_format, gmsh_10_node_tets_take_our_corner_order) {
       const int a = c[tetmesh::output::kSecondOrderEdges[j][0]];
       const int b = c[tetmesh::output::kSecondOrderEdges[j][1]];
       for (int x = 0; x < 3; ++x)
-        EXPECT_DOUBLE_EQ(m.points[3 * c[4 + j] + x], (m.points[3 * a + x] + m.points[3 * b + x]) / 2)
+        EXPECT_DOUBLE_EQ(m.points[3 * c[4 + j] + x],
+                         (m.points[3 * a + x] + m.points[3 * b + x]) / 2)
             << "tet " << t << " node " << 4 + j;
     }
   }
@@ -319,8 +318,7 @@ TEST(msh_format, header_errors) {
   EXPECT_NE(parse_error("$MeshFormat\n4.1 2 8\n$EndMeshFormat\n").find("file type 2"),
             std::string::npos);
   EXPECT_NE(parse_error("$MeshFormat\n2.2 1 4\n").find("only 8-byte reals"), std::string::npos);
-  EXPECT_NE(parse_error("$MeshFormat\n4.1 1 2\n").find("size_t must be 4 or 8"),
-            std::string::npos);
+  EXPECT_NE(parse_error("$MeshFormat\n4.1 1 2\n").find("size_t must be 4 or 8"), std::string::npos);
   EXPECT_NE(parse_error("$MeshFormat\n4.1 0 8\n$Nodes\n").find("expected $EndMeshFormat"),
             std::string::npos);
   EXPECT_EQ(parse_error(kHead22), "bad.msh:3: no $Nodes section");
@@ -329,9 +327,10 @@ TEST(msh_format, header_errors) {
 TEST(msh_format, endianness_marker_must_be_one) {
   std::string good = msh41(true);
   std::size_t marker = good.find("4.1 1 8\n") + 8;
-  EXPECT_EQ(parse_error(good.substr(0, marker) + Bytes().i32(7).str() + good.substr(marker + 4)),
-            "bad.msh:3: the endianness marker reads 7 in either byte order, not the int 1; the file "
-            "is not binary MSH");
+  EXPECT_EQ(
+      parse_error(good.substr(0, marker) + Bytes().i32(7).str() + good.substr(marker + 4)),
+      "bad.msh:3: the endianness marker reads 7 in either byte order, not the int 1; the file "
+      "is not binary MSH");
   EXPECT_NE(parse_error(good.substr(0, marker + 2)).find("file ends inside the endianness marker"),
             std::string::npos);
 }
@@ -358,8 +357,8 @@ TEST(msh_format, count_errors) {
             "bad.msh:5: number of nodes -2 is negative");
   std::string text = msh41(false);
   std::size_t at = text.find("5 7 1 7");
-  EXPECT_NE(parse_error(text.replace(at, 7, "5 8 1 7")).find(
-                "$Elements declares 8 elements but its blocks hold 7"),
+  EXPECT_NE(parse_error(text.replace(at, 7, "5 8 1 7"))
+                .find("$Elements declares 8 elements but its blocks hold 7"),
             std::string::npos);
   EXPECT_NE(parse_error(kHead22 + kNodes22 + "$Elements\n1\n1 2 2 0 1 1 2 3 4\n$EndElements\n")
                 .find("expected $EndElements, found '4'"),
@@ -422,8 +421,9 @@ TEST(msh_format, unknown_element_types) {
   std::string bin = msh22(true);
   std::size_t run = bin.find("$Elements\n7\n") + 12;
   bin.replace(run, 4, Bytes().i32(77).str());
-  EXPECT_EQ(parse_error(bin), "bad.msh: byte " + std::to_string(run) +
-                                  ": element type 77 is unknown, so its size in a binary file is too");
+  EXPECT_EQ(parse_error(bin),
+            "bad.msh: byte " + std::to_string(run) +
+                ": element type 77 is unknown, so its size in a binary file is too");
 }
 
 // Every prefix of every encoding is read or refused with an Error, never a crash or hang.
@@ -453,9 +453,10 @@ TEST(msh_format, every_truncation_is_an_error) {
 TEST(msh_format, huge_declared_counts_do_not_allocate) {
   auto start = std::chrono::steady_clock::now();
   const std::string head41 = "$MeshFormat\n4.1 0 8\n$EndMeshFormat\n";
-  EXPECT_NE(parse_error(head41 + "$Nodes\n1 1000000000000 1 1000000000000\n0 1 0 1000000000000\n1\n")
-                .find("a block of 1000000000000 nodes runs past the end of the file"),
-            std::string::npos);
+  EXPECT_NE(
+      parse_error(head41 + "$Nodes\n1 1000000000000 1 1000000000000\n0 1 0 1000000000000\n1\n")
+          .find("a block of 1000000000000 nodes runs past the end of the file"),
+      std::string::npos);
   EXPECT_NE(parse_error(head41 + "$Nodes\n0 0 0 0\n$EndNodes\n$Elements\n1 1 1 1\n"
                                  "2 1 2 1000000000000\n1 1 1 1\n")
                 .find("a block of 1000000000000 elements runs past the end of the file"),
@@ -472,13 +473,21 @@ TEST(msh_format, huge_declared_counts_do_not_allocate) {
   // Binary 4.1: a block count of 2^62 nodes in 16 bytes.
   std::string bin = msh41(true);
   std::size_t nodes = bin.find("$Nodes\n") + 7;
-  std::string huge = bin.substr(0, nodes) + Bytes().bits(1, 8).bits(1ull << 62, 8).bits(1, 8)
-                         .bits(1ull << 62, 8).i32(0).i32(1).i32(0).bits(1ull << 62, 8).str();
+  std::string huge = bin.substr(0, nodes) + Bytes()
+                                                .bits(1, 8)
+                                                .bits(1ull << 62, 8)
+                                                .bits(1, 8)
+                                                .bits(1ull << 62, 8)
+                                                .i32(0)
+                                                .i32(1)
+                                                .i32(0)
+                                                .bits(1ull << 62, 8)
+                                                .str();
   EXPECT_NE(parse_error(huge).find("runs past the end of the file"), std::string::npos);
   std::string run22 = msh22(true);
   std::size_t el = run22.find("$Elements\n7\n");
-  EXPECT_NE(parse_error(run22.substr(0, el) + "$Elements\n3000000000\n" + Bytes().i32(4)
-                            .i32(2000000000).i32(2000000000).str())
+  EXPECT_NE(parse_error(run22.substr(0, el) + "$Elements\n3000000000\n" +
+                        Bytes().i32(4).i32(2000000000).i32(2000000000).str())
                 .find("file ends inside"),
             std::string::npos);
   EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 2.0);
@@ -486,14 +495,11 @@ TEST(msh_format, huge_declared_counts_do_not_allocate) {
 
 TEST(msh_format, read_msh_names_the_path) {
   std::string path = surface_test::temp_path("bad_nodes.msh");
-  {
-    std::ofstream(path) << kHead22 << "$Nodes\n1\n1 0 0 x\n$EndNodes\n";
-  }
+  { std::ofstream(path) << kHead22 << "$Nodes\n1\n1 0 0 x\n$EndNodes\n"; }
   MeshData m;
   EXPECT_EQ(error_of([&] { io::read_msh(path, m); }),
             path + ":6: expected node z coordinate (a number), found 'x'");
-  EXPECT_NE(error_of([&] { io::read_msh(path + ".missing", m); }, tetmesh::ErrorKind::Io),
-            "");
+  EXPECT_NE(error_of([&] { io::read_msh(path + ".missing", m); }, tetmesh::ErrorKind::Io), "");
 }
 
 }  // namespace
