@@ -4,6 +4,7 @@
 find_package(CGAL REQUIRED)
 file(GLOB TETDIFF_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(tetdiff ${TETDIFF_SOURCES})
+tetmesh_static_program(tetdiff)
 target_link_libraries(tetdiff PRIVATE tetmesh_cli_lib tetverify CGAL::CGAL)
 # tetdiff runs the tetmesh next to it by default.
 add_dependencies(tetdiff tetmesh_cli)
