@@ -24,12 +24,16 @@ field() { dpkg-deb -f "$deb" "$1"; }
 field Maintainer | grep -q '<.*@.*>' || fail "Maintainer '$(field Maintainer)' has no address"
 field Description | grep -q TetGen || fail "no Description"
 depends=$(field Depends)
-for d in libc6 libstdc++6 libgcc-s1; do
-  echo "$depends" | grep -q "\b$d\b" || fail "Depends ($depends) lacks $d"
-done
 
 root=$scratch/root
 dpkg-deb -x "$deb" "$root"
+# Dynamically linked programs need the C and C++ runtimes in Depends (dpkg-shlibdeps); the
+# default build links them statically (cmake/static_programs.cmake), which needs nothing.
+if readelf -l "$root/usr/bin/tetmesh" | grep -q "Requesting program interpreter"; then
+  for d in libc6 libstdc++6 libgcc-s1; do
+    echo "$depends" | grep -q "\b$d\b" || fail "Depends ($depends) lacks $d"
+  done
+fi
 for p in "${programs[@]}"; do
   [ -x "$root/usr/bin/$p" ] || fail "usr/bin/$p is not in the package"
 done
