@@ -52,3 +52,23 @@ def test_gil_is_released_while_meshing():
         done.wait(0.001)
     t.join()
     assert ticks > 10
+
+
+def test_parallel_checks_equal_sequential():
+    meshes = [tetmesh.tetrahedralize(random_points(3000, seed=s), switches="nQ") for s in (23, 24)]
+    bad = meshes[1].tets.copy()
+    bad[5, [0, 1]] = bad[5, [1, 0]]
+    jobs = [lambda: tetmesh.check(meshes[0], delaunay=True),
+            lambda: tetmesh.check(meshes[1].points, bad, delaunay=True)]
+    def strip(report):  # timings differ from run to run
+        return [{k: v for k, v in c.items() if k != "seconds"} for c in report["checks"]]
+    sequential = [strip(job()) for job in jobs]
+    results = [None, None]
+    threads = [threading.Thread(target=lambda i=i: results.__setitem__(i, strip(jobs[i]())))
+               for i in range(2)]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    assert results == sequential
+    assert not all(c["passed"] for c in results[1])
