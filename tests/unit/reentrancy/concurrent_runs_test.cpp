@@ -2,8 +2,8 @@
 // array for array and byte for byte, what one thread gets running them one after the other.
 // The inputs cover every path that holds or starts threads: a 100,000-point .node (read on two
 // threads, inserted in two parts, .node/.ele/.face written on two threads), small point sets
-// (one of them degenerate), PLCs from .poly, .smesh, .off and .stl with -p, the -V report, and
-// errors. Built with -fsanitize=thread by the `tsan` preset (tools/tsan), where a data race
+// (one of them degenerate), PLCs from .poly, .smesh, .off and .stl with -p, the -V report, a
+// progress callback and a cancelled run, and errors. Built with -fsanitize=thread by the `tsan` preset (tools/tsan), where a data race
 // anywhere in these runs fails the test even when the output happens to be right.
 #include <gtest/gtest.h>
 
@@ -30,6 +30,8 @@ struct Job {
   std::string input;     // a path, or "" for `points`
   std::string switches;  // as on the command line
   std::vector<double> points;
+  // With a progress callback; it cancels the run once "delaunay" passes this fraction (> 1: never).
+  double cancel_at = -1;
 };
 
 // Everything a run produced: the output arrays, the files written, the log, or the error.
@@ -38,6 +40,7 @@ struct Outcome {
   std::vector<std::string> files;  // file contents, in a fixed order
   std::vector<std::string> log;
   std::string error;
+  bool progress_ended = false;  // the callback saw "output" reach 1
 };
 
 std::string slurp(const fs::path& path) {
@@ -64,8 +67,13 @@ Outcome run(const Job& job, const fs::path& dir) {
     if (job.input.empty()) in.points = job.points;
     else read_input(job.input, in);
     // Timings are the only text that may differ between runs; -V runs here are point sets.
-    o.mesh = tetmesh::tetrahedralize(job.switches, in,
-                                     [&](std::string_view line) { o.log.emplace_back(line); });
+    const auto log = [&](std::string_view line) { o.log.emplace_back(line); };
+    const auto progress = [&](std::string_view phase, double fraction) {
+      if (phase == "output" && fraction == 1) o.progress_ended = true;
+      return !(phase == "delaunay" && fraction > job.cancel_at);
+    };
+    o.mesh = job.cancel_at < 0 ? tetmesh::tetrahedralize(job.switches, in, log)
+                               : tetmesh::tetrahedralize(job.switches, in, log, progress);
     tetmesh::io::WriteOptions w;
     w.command_line = job.switches + " " + job.name;
     const std::string base = (dir / job.name).string() + ".1";
@@ -100,6 +108,7 @@ void expect_same(const Outcome& a, const Outcome& b, const std::string& what) {
   for (std::size_t i = 0; i < a.files.size(); ++i)
     EXPECT_TRUE(a.files[i] == b.files[i]) << what << ": output file " << i << " differs";
   EXPECT_EQ(a.log, b.log) << what;
+  EXPECT_EQ(a.progress_ended, b.progress_ended) << what;
 }
 
 fs::path scratch_dir() {
@@ -123,7 +132,10 @@ std::vector<Job> jobs(const fs::path& dir) {
   big.points = tetmesh::testing::uniform_points(100000, 77);
   const std::string big_node = (dir / "big.node").string();
   tetmesh::io::write_node(big_node, big, tetmesh::io::WriteOptions{});
-  j.push_back({"big", big_node, "Q", {}});
+  // The progress callback runs on the calling thread while the core's second thread inserts;
+  // a cancel stops both parts (an atomic flag between them).
+  j.push_back({"big", big_node, "Q", {}, 2.0});
+  j.push_back({"big_cancelled", big_node, "Q", {}, 0.5});
   j.push_back({"clustered", source("corpora/points/clustered_2000.node"), "Qfen", {}});
   j.push_back({"lattice", source("corpora/points/lattice_1000.node"), "Vfe", {}});  // log too
   j.push_back({"sphere", source("corpora/points/sphere_2000.node"), "Qo2", {}});
@@ -146,14 +158,26 @@ TEST(Reentrancy, FourThreadsMeshDifferentInputsAsOneThreadDoes) {
   fs::create_directories(dir / "alone");
   for (const Job& job : work) alone.push_back(run(job, dir / "alone"));
   // The runs themselves must be real: meshes where expected, errors where expected.
-  for (std::size_t i = 0; i + 2 < work.size(); ++i) {
+  const auto outcome = [&](const std::string& name) -> const Outcome& {
+    for (std::size_t i = 0; i < work.size(); ++i)
+      if (work[i].name == name) return alone[i];
+    throw std::runtime_error("no job " + name);
+  };
+  for (std::size_t i = 0; i < work.size(); ++i) {
+    if (work[i].name == "big_cancelled" || work[i].name == "three_points" ||
+        work[i].name == "missing")
+      continue;
     EXPECT_EQ(alone[i].error, "") << work[i].name;
     EXPECT_GT(alone[i].mesh.num_tets(), 0u) << work[i].name;
   }
-  EXPECT_NE(alone[work.size() - 2].error.find("points"), std::string::npos) << alone[work.size() - 2].error;
-  EXPECT_NE(alone.back().error.find("No such file or directory"), std::string::npos)
-      << alone.back().error;
-  EXPECT_GT(alone[2].log.size(), 20u);  // the -V statistics and quality report
+  EXPECT_TRUE(outcome("big").progress_ended);
+  EXPECT_NE(outcome("big_cancelled").error.find("cancel"), std::string::npos)
+      << outcome("big_cancelled").error;
+  EXPECT_NE(outcome("three_points").error.find("points"), std::string::npos)
+      << outcome("three_points").error;
+  EXPECT_NE(outcome("missing").error.find("No such file or directory"), std::string::npos)
+      << outcome("missing").error;
+  EXPECT_GT(outcome("lattice").log.size(), 20u);  // the -V statistics and quality report
 
   constexpr std::size_t kThreads = 4;
   std::vector<std::vector<Outcome>> got(kThreads, std::vector<Outcome>(work.size()));
@@ -161,7 +185,7 @@ TEST(Reentrancy, FourThreadsMeshDifferentInputsAsOneThreadDoes) {
   for (std::size_t k = 0; k < kThreads; ++k) {
     fs::create_directories(dir / ("thread" + std::to_string(k)));
     threads.emplace_back([&, k] {
-      // Thread k starts at job 3k, so the big input overlaps with the PLCs and the errors.
+      // Thread k starts at job 3k, so the big inputs overlap with the PLCs and the errors.
       for (std::size_t i = 0; i < work.size(); ++i) {
         const std::size_t job = (3 * k + i) % work.size();
         got[k][job] = run(work[job], dir / ("thread" + std::to_string(k)));
