@@ -22,8 +22,8 @@ set(CPACK_GENERATOR DEB)
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 set(CPACK_DEBIAN_PACKAGE_MAINTAINER ${TETMESH_PACKAGE_MAINTAINER})
 set(CPACK_DEBIAN_PACKAGE_SECTION science)
-# dpkg-shlibdeps computes Depends from the programs' shared libraries (libc6, libstdc++6,
-# libgcc-s1, and libgmp10/libmpfr6 for tetcheck and tetdiff's exact kernels).
+# dpkg-shlibdeps computes Depends from the programs' shared libraries: none for the default
+# static programs; libc6, libstdc++6, libgcc-s1, libgmp10, libmpfr6 with TETMESH_STATIC_PROGRAMS=OFF.
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
 # tetdiff runs Debian's tetgen as a process; the headers are used with a C++17 compiler.
 set(CPACK_DEBIAN_PACKAGE_SUGGESTS "tetgen, g++ | c++-compiler, cmake")
