@@ -2,10 +2,12 @@
 # TETMESH_STATIC_PROGRAMS is OFF: a dynamically linked tetmesh spends about 5 ms of every run in
 # the dynamic loader (symbol relocations against libstdc++, GMP and MPFR), more than meshing a
 # small PLC takes, and it maps 1.5 MiB more (docs/benchmarks.md). Libraries, tests and the
-# Python module stay dynamic. Sanitizer builds cannot link statically, so they never do.
+# Python module stay dynamic. Sanitizer builds cannot link statically, so they never do, nor
+# can programs linking a shared libtetmesh (BUILD_SHARED_LIBS).
 option(TETMESH_STATIC_PROGRAMS "Link the tetmesh, tetcheck and tetdiff programs statically" ON)
 set(TETMESH_LINK_STATIC ${TETMESH_STATIC_PROGRAMS})
-if(TETMESH_SANITIZE OR TETMESH_TSAN OR TETMESH_FUZZ OR CMAKE_CXX_FLAGS MATCHES "sanitize")
+if(TETMESH_SANITIZE OR TETMESH_TSAN OR TETMESH_FUZZ OR CMAKE_CXX_FLAGS MATCHES "sanitize" OR
+   BUILD_SHARED_LIBS)
   set(TETMESH_LINK_STATIC OFF)
 endif()
 
