@@ -24,7 +24,9 @@ endif()
 
 set(TETMESH_PYTHON_PACKAGE_DIR ${CMAKE_BINARY_DIR}/python/tetmesh)
 file(GLOB TETMESH_PYTHON_BINDINGS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
-pybind11_add_module(tetmesh_python ${TETMESH_PYTHON_BINDINGS})
+# NO_EXTRAS: no -flto, which would only reach the few binding objects (the static libraries are
+# not LTO objects) and costs a serial LTO link with a warning on every build.
+pybind11_add_module(tetmesh_python NO_EXTRAS ${TETMESH_PYTHON_BINDINGS})
 set_target_properties(tetmesh_python PROPERTIES
   OUTPUT_NAME _tetmesh
   LIBRARY_OUTPUT_DIRECTORY ${TETMESH_PYTHON_PACKAGE_DIR})
