@@ -116,7 +116,8 @@ void write_by_extension(const std::string& path, const MeshData& m, const WriteO
 // --- Visualisation and exchange formats (tetmesh additions) ------------------------------
 // VTK unstructured grid of the tets (4 or 10 nodes: VTK_TETRA, VTK_QUADRATIC_TETRA in VTK's
 // node order), 0-based whatever -z says: points (Float64), point data point_marker (Int32,
-// when m has point markers and w.markers), cell data region_attribute (one array per tet
+// when m has point markers and w.markers), point_attribute (one array per point attribute
+// column: point_attribute, point_attribute_2, ...), cell data region_attribute (one array per tet
 // attribute column: region_attribute, region_attribute_2, ...), radius_edge_ratio and
 // min_dihedral_angle (degrees), all Float64. See docs/formats-vtk-gmsh.md.
 void write_vtk(const std::string& path, const MeshData& m, const WriteOptions& w);  // -k: legacy ASCII

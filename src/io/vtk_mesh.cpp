@@ -10,6 +10,24 @@
 
 namespace tetmesh::io {
 
+namespace {
+
+// The columns of a row-major table (`count` rows of `width`) as arrays "name", "name_2", ...
+std::vector<VtkArray> columns(const std::vector<double>& table, std::size_t count, int width,
+                              const std::string& name) {
+  std::vector<VtkArray> out;
+  const std::size_t wd = width > 0 ? static_cast<std::size_t>(width) : 0;
+  if (table.size() != count * wd) return out;  // no such column (or an inconsistent table)
+  for (std::size_t a = 0; a < wd; ++a) {
+    VtkArray column{a == 0 ? name : name + "_" + std::to_string(a + 1), std::vector<double>(count)};
+    for (std::size_t i = 0; i < count; ++i) column.values[i] = table[i * wd + a];
+    out.push_back(std::move(column));
+  }
+  return out;
+}
+
+}  // namespace
+
 VtkMesh vtk_mesh(const MeshData& m, const WriteOptions& w) {
   if (m.corners_per_tet != 4 && m.corners_per_tet != 10)
     throw Error(ErrorKind::Internal,
@@ -26,17 +44,12 @@ VtkMesh vtk_mesh(const MeshData& m, const WriteOptions& w) {
     for (std::size_t i = 0; i < k; ++i)
       v.connectivity[t * k + i] = m.tets[t * k + static_cast<std::size_t>(order[i])];
 
-  v.point_markers = w.markers && !m.point_markers.empty();
-
-  const std::size_t na = static_cast<std::size_t>(m.num_tet_attributes);
-  for (std::size_t a = 0; a < na; ++a) {
-    VtkCellArray column{a == 0 ? "region_attribute" : "region_attribute_" + std::to_string(a + 1),
-                        std::vector<double>(n)};
-    for (std::size_t t = 0; t < n; ++t) column.values[t] = m.tet_attributes[t * na + a];
-    v.cell_arrays.push_back(std::move(column));
-  }
-  VtkCellArray ratio{"radius_edge_ratio", std::vector<double>(n)};
-  VtkCellArray dihedral{"min_dihedral_angle", std::vector<double>(n)};
+  v.point_markers = w.markers && m.point_markers.size() == m.num_points();
+  v.point_arrays =
+      columns(m.point_attributes, m.num_points(), m.num_point_attributes, "point_attribute");
+  v.cell_arrays = columns(m.tet_attributes, n, m.num_tet_attributes, "region_attribute");
+  VtkArray ratio{"radius_edge_ratio", std::vector<double>(n)};
+  VtkArray dihedral{"min_dihedral_angle", std::vector<double>(n)};
   auto measure = [&](std::size_t begin, std::size_t end) {
     for (std::size_t t = begin; t < end; ++t) {
       const report::TetQuality q = report::tet_quality(m, t);

@@ -14,9 +14,9 @@ namespace tetmesh::io {
 constexpr int kVtkTetra = 10;           // VTK_TETRA
 constexpr int kVtkQuadraticTetra = 24;  // VTK_QUADRATIC_TETRA
 
-struct VtkCellArray {
+struct VtkArray {
   std::string name;
-  std::vector<double> values;  // one per cell
+  std::vector<double> values;  // one per point or cell
 };
 
 struct VtkMesh {
@@ -24,9 +24,11 @@ struct VtkMesh {
   int nodes_per_cell = 4;
   std::vector<std::int32_t> connectivity;  // nodes_per_cell per cell, 0-based, VTK order
   bool point_markers = false;              // write MeshData::point_markers as point_marker
+  // point_attribute, point_attribute_2, ... (the .node attribute columns).
+  std::vector<VtkArray> point_arrays;
   // region_attribute (then region_attribute_2, ... for further tet attribute columns),
   // radius_edge_ratio, min_dihedral_angle (degrees).
-  std::vector<VtkCellArray> cell_arrays;
+  std::vector<VtkArray> cell_arrays;
 };
 
 // Input: a tet mesh with 4 or 10 corners per tet. VTK indices are 0-based whatever -z says.

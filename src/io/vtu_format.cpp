@@ -85,9 +85,12 @@ void write_vtu(const std::string& path, const MeshData& m, const WriteOptions& w
   xml += "    <Piece NumberOfPoints=\"" + std::to_string(np) + "\" NumberOfCells=\"" +
          std::to_string(nc) + "\">\n";
   const std::vector<std::int32_t> markers(m.point_markers.begin(), m.point_markers.end());
-  if (v.point_markers) {
-    xml += "      <PointData Scalars=\"point_marker\">\n" +
-           data_array("Int32", "point_marker", 1, data.add(markers)) + "      </PointData>\n";
+  if (v.point_markers || !v.point_arrays.empty()) {
+    xml += v.point_markers ? "      <PointData Scalars=\"point_marker\">\n" : "      <PointData>\n";
+    if (v.point_markers) xml += data_array("Int32", "point_marker", 1, data.add(markers));
+    for (const auto& array : v.point_arrays)
+      xml += data_array("Float64", array.name, 1, data.add(array.values));
+    xml += "      </PointData>\n";
   }
   xml += "      <CellData Scalars=\"radius_edge_ratio\">\n";
   for (const auto& array : v.cell_arrays)

@@ -52,7 +52,8 @@ def read_node(path):
     first = int(rows[0][0]) if rows else 0
     points = np.array([[float(v) for v in r[1:4]] for r in rows], dtype=np.float64)
     markers = np.array([int(r[4 + nattr]) for r in rows], dtype=np.int64) if nmark else None
-    return points, markers, first
+    attrs = np.array([[float(v) for v in r[4:4 + nattr]] for r in rows], dtype=np.float64)
+    return points, markers, first, attrs.reshape(n, nattr)
 
 
 def read_ele(path, first):
@@ -102,10 +103,23 @@ def quality(points, tets):
 
 # --- running tetmesh --------------------------------------------------------------------------
 
+def with_attributes(source, target):
+    """`source` .node with two point attributes per point added: x + 2y and 1/3 - z."""
+    points, markers, first, _ = read_node(source)
+    with open(target, "w") as f:
+        f.write(f"{len(points)} 3 2 0\n")
+        for i, (x, y, z) in enumerate(points):
+            f.write(f"{i + first} {x!r} {y!r} {z!r} {x + 2 * y!r} {1 / 3 - z!r}\n")
+
+
 def run_tetmesh(workdir, switches, source_rel):
     assert TETMESH and os.path.isfile(TETMESH), "set TETMESH to the tetmesh program"
     name = os.path.basename(source_rel)
-    shutil.copy(os.path.join(SOURCE, source_rel), workdir / name)
+    if source_rel.startswith("attributes:"):
+        name = "attributes.node"
+        with_attributes(os.path.join(SOURCE, source_rel.split(":", 1)[1]), workdir / name)
+    else:
+        shutil.copy(os.path.join(SOURCE, source_rel), workdir / name)
     r = subprocess.run([TETMESH, "-Q" + switches, name], cwd=workdir, capture_output=True,
                        text=True, timeout=120)
     assert r.returncode == 0, r.stderr
@@ -117,7 +131,7 @@ class Case:
 
     def __init__(self, base, o2):
         self.base = base
-        self.points, self.markers, first = read_node(f"{base}.node")
+        self.points, self.markers, first, self.point_attrs = read_node(f"{base}.node")
         self.tets, self.attrs = read_ele(f"{base}.ele", first)
         self.faces, self.face_markers = read_face(f"{base}.face", first)
         self.o2 = o2
@@ -128,6 +142,7 @@ CASES = {
     # name: (switches, input)
     "points": ("k", "corpora/points/uniform_1000.node"),
     "points_o2": ("o2k", "corpora/points/uniform_1000.node"),
+    "point_attributes_o2": ("o2k", "attributes:corpora/points/tiny_7.node"),
     "plc": ("pAk", "corpora/manual/bar2.poly"),
     "plc_o2": ("pAo2k", "corpora/manual/bar2.poly"),
 }
@@ -144,6 +159,8 @@ def case(request, tmp_path_factory):
 
 def test_cases_cover_markers_and_regions(case):
     assert len(case.tets) > 0 and len(case.faces) > 0
+    if "attributes" in str(case.base):
+        assert case.point_attrs.shape == (len(case.points), 2)
     if "bar2" in str(case.base):
         assert case.attrs.shape[1] == 1 and set(case.attrs[:, 0]) == {-10.0, -20.0}
         assert set(case.face_markers) >= {-1, -2}
@@ -201,6 +218,10 @@ def test_vtk_readers(case, ext):
         assert np.array_equal(vtk_to_numpy(cd.GetArray("region_attribute")), case.attrs[:, 0])
     else:
         assert cd.GetArray("region_attribute") is None
+    for a in range(case.point_attrs.shape[1]):  # with -o2, interpolated at the midpoints
+        name = "point_attribute" + (f"_{a + 1}" if a else "")
+        assert np.array_equal(vtk_to_numpy(pd.GetArray(name)), case.point_attrs[:, a]), name
+    assert pd.GetArray("point_attribute") is None or case.point_attrs.shape[1] > 0
     for name, ref in (("radius_edge_ratio", case.ratio), ("min_dihedral_angle", case.min_dihedral)):
         arr = cd.GetArray(name)
         assert arr is not None and arr.GetDataType() == vtk.VTK_DOUBLE, name
@@ -222,6 +243,9 @@ def test_meshio_reads_vtk(case, ext):
         assert "point_marker" not in mesh.point_data
     if case.attrs.shape[1]:
         assert np.array_equal(np.ravel(mesh.cell_data["region_attribute"][0]), case.attrs[:, 0])
+    for a in range(case.point_attrs.shape[1]):
+        name = "point_attribute" + (f"_{a + 1}" if a else "")
+        assert np.array_equal(np.ravel(mesh.point_data[name]), case.point_attrs[:, a]), name
     np.testing.assert_allclose(np.ravel(mesh.cell_data["radius_edge_ratio"][0]), case.ratio, rtol=1e-9)
     np.testing.assert_allclose(np.ravel(mesh.cell_data["min_dihedral_angle"][0]), case.min_dihedral,
                                rtol=1e-9)

@@ -128,6 +128,32 @@ TEST(vtk_format, flat_tet_ratio_is_the_largest_double_in_vtk_and_inf_in_vtu) {
   EXPECT_EQ(value, std::numeric_limits<double>::infinity());
 }
 
+TEST(vtk_format, point_attributes_are_point_data) {
+  MeshData m = two_tets();
+  m.num_point_attributes = 2;
+  m.point_attributes = {0.5, 10, 1.5, 11, 2.5, 12, 3.5, 13, 4.5, 14};
+  io::WriteOptions w;
+  const std::string path = surface_test::temp_path("attrs.vtk");
+  io::write_vtk(path, m, w);
+  const auto lines = lines_of(surface_test::slurp(path));
+  const std::size_t data = index_of(lines, "POINT_DATA 5");
+  EXPECT_EQ(lines[data + 1], "SCALARS point_marker int 1");
+  const std::size_t field = index_of(lines, "point_attribute 1 5 double");
+  EXPECT_EQ(lines[field - 1], "FIELD FieldData 2");
+  EXPECT_EQ(lines[field + 1], "0.5");
+  EXPECT_EQ(lines[field + 6], "point_attribute_2 1 5 double");
+  EXPECT_EQ(lines[field + 11], "14");
+  const std::string vtu = surface_test::temp_path("attrs.vtu");
+  io::write_vtu(vtu, m, w);
+  const std::string text = surface_test::slurp(vtu);
+  EXPECT_NE(text.find("Name=\"point_attribute_2\""), std::string::npos);
+  const auto arrays = appended_arrays(text);
+  ASSERT_EQ(arrays.size(), 10u);  // marker, 2 point attributes, 3 cell arrays, 4 geometry
+  double second[5];
+  std::memcpy(second, arrays[2].data(), sizeof second);
+  EXPECT_EQ(second[4], 14.0);
+}
+
 TEST(vtk_format, second_order_node_orders) {
   // Our -o2 node 4 + k is the midpoint of kSecondOrderEdges[k]; VTK and gmsh want their own.
   const auto vtk = io::tet10_order(io::kVtkQuadraticTetEdges);
