@@ -20,6 +20,17 @@ expect_file "$WORK/u.1.vtu" "-NEFkk"
 for ext in node ele face vtk; do expect_no_file "$WORK/u.1.$ext" "-NEFkk"; done
 grep -qF '<VTKFile type="UnstructuredGrid"' "$WORK/u.1.vtu" || fail "-kk: XML header"
 
+# -z numbers the TetGen files from 0; VTK indices are always 0-based, gmsh tags 1-based.
+mkdir "$WORK/z"
+cp "$WORK/u.node" "$WORK/z/u.node"
+run "$TETMESH" -QkGG "$WORK/u.node"
+run "$TETMESH" -QzkGG "$WORK/z/u.node"
+expect_rc 0 "-zkGG"
+sed -n 2p "$WORK/z/u.1.ele" | grep -qE '^ *0 ' || fail "-z numbers the .ele from 0"
+diff <(sed 1,2d "$WORK/u.1.vtk") <(sed 1,2d "$WORK/z/u.1.vtk") >/dev/null || fail "-z changed the .vtk"
+diff <(grep -v tetmesh "$WORK/u.1.msh") <(grep -v tetmesh "$WORK/z/u.1.msh") >/dev/null ||
+  fail "-z changed the gmsh .msh"
+
 run "$TETMESH" -QG "$WORK/u.node"
 head -1 "$WORK/u.1.msh" | grep -qF "mesh dimension 3" || fail "-G stays Gid's format"
 run "$TETMESH" -QGG "$WORK/u.node"
