@@ -22,14 +22,14 @@ field() { dpkg-deb -f "$deb" "$1"; }
 [ "$(field Version)" = "$version" ] || fail "Version is $(field Version)"
 [ "$(field Architecture)" = "$arch" ] || fail "Architecture is $(field Architecture)"
 field Maintainer | grep -q '<.*@.*>' || fail "Maintainer '$(field Maintainer)' has no address"
-field Description | grep -q TetGen || fail "no Description"
+field Description | grep TetGen >/dev/null || fail "no Description"
 depends=$(field Depends)
 
 root=$scratch/root
 dpkg-deb -x "$deb" "$root"
 # Dynamically linked programs need the C and C++ runtimes in Depends (dpkg-shlibdeps); the
 # default build links them statically (cmake/static_programs.cmake), which needs nothing.
-if readelf -l "$root/usr/bin/tetmesh" | grep -q "Requesting program interpreter"; then
+if readelf -l "$root/usr/bin/tetmesh" | grep "Requesting program interpreter" >/dev/null; then
   for d in libc6 libstdc++6 libgcc-s1; do
     echo "$depends" | grep -q "\b$d\b" || fail "Depends ($depends) lacks $d"
   done
