@@ -51,14 +51,36 @@ def test_run_after_cancel_is_unaffected():
 
 def test_ctrl_c_stops_a_run():
     import _thread
-    import threading
 
-    pts = random_points(100000, seed=21)
     seen = []
-    timer = threading.Timer(0.05, _thread.interrupt_main)  # as if Ctrl-C were pressed
+
+    def progress(phase, fraction):
+        seen.append((phase, fraction))
+        if len(seen) == 3:
+            _thread.interrupt_main()  # as if Ctrl-C were pressed during the run
+
+    with pytest.raises(KeyboardInterrupt):
+        tetmesh.tetrahedralize(random_points(100000, seed=21), switches="Q", progress=progress)
+    # The library's next progress report delivered it and the run stopped there.
+    assert len(seen) == 3, seen
+
+
+def test_ctrl_c_without_progress_callback():
+    import _thread
+    import threading
+    import time
+
+    pts = random_points(300000, seed=25)
+    start = time.monotonic()
+    tetmesh.tetrahedralize(pts, switches="Q")
+    full = time.monotonic() - start
+    timer = threading.Timer(0.1 * full, _thread.interrupt_main)
+    start = time.monotonic()
     timer.start()
     with pytest.raises(KeyboardInterrupt):
-        tetmesh.tetrahedralize(pts, switches="Q", progress=lambda p, f: seen.append((p, f)))
+        tetmesh.tetrahedralize(pts, switches="Q")
+    stopped = time.monotonic() - start
     timer.join()
-    # It stopped inside the run: the run had started and never finished its last phase.
-    assert seen and ("output", 1.0) not in seen, seen[-3:]
+    # Stopped at a progress report soon after the signal, not at the end of the run (Python
+    # alone would only see the signal once the extension call returns).
+    assert stopped < 0.6 * full, (stopped, full)
