@@ -7,7 +7,8 @@
 //  * Flat arrays, one meaning per array, sizes given below with n = number of items:
 //      points            3n doubles (x, y, z)            point_attributes  n * num_point_attributes
 //      point_markers     n ints, or empty (no markers)
-//      tets              n * corners_per_tet (4 or 10; -o2 corner order of manual Figure 18)
+//      tets              n * corners_per_tet (4, or 10 with -o2: corners, then the mid-edge
+//                        nodes in Debian tetgen 1.5's order, output/edges.h kSecondOrderEdges)
 //      tet_attributes    n * num_tet_attributes            tet_volumes   n or empty (.vol)
 //      neighbors         4n ints, neighbour i opposite corner i, -1 on the boundary
 //      trifaces          3n ints, triface_markers n ints or empty
