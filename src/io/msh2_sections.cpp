@@ -17,17 +17,20 @@ std::uint64_t node_tag(MshCursor& c) {
   return static_cast<std::uint64_t>(v);
 }
 
-int marker_of(int physical, int elementary) { return physical != 0 ? physical : elementary; }
+struct Marker {
+  int value = 0;
+  bool physical = false;  // value is a physical tag
+};
 
 // One element's tags (ntags ints) into its marker.
-int read_tags(MshCursor& c, int ntags) {
+Marker read_tags(MshCursor& c, int ntags) {
   int physical = 0, elementary = 0;
   for (int t = 0; t < ntags; ++t) {
     int v = c.integer("element tag");
     if (t == 0) physical = v;
     if (t == 1) elementary = v;
   }
-  return marker_of(physical, elementary);
+  return physical != 0 ? Marker{physical, true} : Marker{elementary, false};
 }
 
 std::uint64_t element_number(MshCursor& c) {
@@ -67,7 +70,7 @@ void read_msh2_elements(MshCursor& c, MshMesh& mesh) {
       std::size_t at = c.last();
       int type = c.integer("element type");
       int ntags = checked_tag_count(c, c.integer("number of tags"));
-      int marker = read_tags(c, ntags);
+      Marker marker = read_tags(c, ntags);
       int k = msh_nodes_per_element(type);
       MshKeep keep = msh_keep(type);
       if (k == 0) {
@@ -76,7 +79,7 @@ void read_msh2_elements(MshCursor& c, MshMesh& mesh) {
         c.skip_values(static_cast<std::uint64_t>(k), 4, "node tag");
       } else {
         for (int j = 0; j < k; ++j) nodes[j] = node_tag(c);
-        mesh.add_element(keep, tag, nodes, marker, at);
+        mesh.add_element(keep, tag, nodes, marker.value, marker.physical, at);
       }
     }
     return;
@@ -105,9 +108,9 @@ void read_msh2_elements(MshCursor& c, MshMesh& mesh) {
       for (int e = 0; e < run; ++e) {
         std::uint64_t tag = element_number(c);
         std::size_t start = c.last();
-        int marker = read_tags(c, ntags);
+        Marker marker = read_tags(c, ntags);
         for (int j = 0; j < k; ++j) nodes[j] = node_tag(c);
-        mesh.add_element(keep, tag, nodes, marker, start);
+        mesh.add_element(keep, tag, nodes, marker.value, marker.physical, start);
       }
     }
     done += static_cast<std::uint64_t>(run);

@@ -136,7 +136,7 @@ void read_msh4_elements(MshCursor& c, MshMesh& mesh, std::vector<MshBlock>& bloc
         std::uint64_t tag = c.size("element tag");
         std::size_t start = c.last();
         for (int j = 0; j < k; ++j) nodes[j] = c.size("node tag");
-        mesh.add_element(keep, tag, nodes, entity, start);
+        mesh.add_element(keep, tag, nodes, entity, false, start);
       }
       block.end = tets ? mesh.num_tets() : mesh.num_facets();
       blocks.push_back(block);

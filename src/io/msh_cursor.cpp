@@ -94,6 +94,17 @@ std::uint64_t MshCursor::binary_unsigned(std::size_t bytes, const char* what) {
   return v;
 }
 
+std::string_view MshCursor::quoted_text(const char* what) {
+  if (at_end()) fail_at(data_.size(), std::string("file ends where ") + what + " was expected");
+  last_ = pos_;
+  if (data_[pos_] != '"') fail(std::string("expected ") + what + " in double quotes");
+  std::size_t close = data_.find('"', pos_ + 1);
+  if (close == std::string_view::npos) fail(std::string(what) + " has no closing quote");
+  std::string_view text = data_.substr(pos_ + 1, close - pos_ - 1);
+  pos_ = close + 1;
+  return text;
+}
+
 std::uint32_t MshCursor::raw_u32(Endian endian, const char* what) {
   Endian saved = endian_;
   endian_ = endian;

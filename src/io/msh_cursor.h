@@ -38,6 +38,8 @@ class MshCursor {
   bool skip_past(std::string_view text);
   // A count written as text even in a binary file (MSH 2.2's node and element counts).
   std::uint64_t text_count(const char* what);
+  // A "double-quoted" string (text in either kind of file), without its quotes.
+  std::string_view quoted_text(const char* what);
   // Four raw bytes as an int in the given byte order (the binary endianness marker).
   std::uint32_t raw_u32(Endian endian, const char* what);
 

@@ -1,7 +1,8 @@
 // gmsh .msh, versions 2.2 and 4.1, ascii and binary: "$Name ... $EndName" sections after a
 // "$MeshFormat version file-type data-size" header (binary files then hold the int 1, which
-// tells the byte order). We read $Nodes, $Elements and, in 4.1, $Entities (for the physical
-// tags); every other section is stepped over by its $End line. The sections' contents are
+// tells the byte order). We read $Nodes, $Elements, $PhysicalNames (for the values tetmesh -GG
+// gives its groups) and, in 4.1, $Entities (for the physical tags); every other section is
+// stepped over by its $End line. The sections' contents are
 // read by msh2_sections.cpp and msh4_sections.cpp into an MshMesh (msh_mesh.h).
 #include <charconv>
 #include <string>
@@ -94,6 +95,7 @@ void parse_msh(std::string_view text, const std::string& name, MeshData& m) {
   const MshHeader h = read_header(c);
   MshMesh mesh(c);
   MshPhysicalTags physical;
+  MshNamedValues names;
   std::vector<MshBlock> blocks;
   bool have_elements = false;
 
@@ -121,11 +123,13 @@ void parse_msh(std::string_view text, const std::string& name, MeshData& m) {
         read_msh2_elements(c, mesh);
       else
         read_msh4_elements(c, mesh, blocks);
+    } else if (s == "$PhysicalNames") {
+      read_msh_physical_names(c, names);
     } else if (s == "$Entities" && h.version == 4) {
       if (binary_data) c.end_line("$Entities");
       read_msh4_entities(c, physical);
     } else {
-      // $PhysicalNames, $Comments, $Periodic, $NodeData ...: not used. Their end is found by
+      // $Comments, $Periodic, $NodeData ...: not used. Their end is found by
       // its name, which also steps over binary data.
       std::string end = "$End" + std::string(s.substr(1));
       if (!c.skip_past(end)) c.fail_at(at, "section " + shown(s) + " has no " + end + " line");
@@ -144,7 +148,7 @@ void parse_msh(std::string_view text, const std::string& name, MeshData& m) {
     else
       mesh.set_facet_markers(b.begin, b.end, it->second);
   }
-  mesh.install(m);
+  mesh.install(m, names);
 }
 
 void read_msh(const std::string& path, MeshData& m) {

@@ -113,7 +113,7 @@ int MshMesh::node_index(std::uint64_t tag, std::uint64_t element_tag, std::size_
 }
 
 void MshMesh::add_element(MshKeep kind, std::uint64_t element_tag, const std::uint64_t* nodes,
-                          int marker, std::size_t offset) {
+                          int marker, bool physical, std::size_t offset) {
   const int k = corners_of(kind);
   int index[10];
   for (int c = 0; c < k; ++c) index[c] = node_index(nodes[c], element_tag, offset);
@@ -137,6 +137,7 @@ void MshMesh::add_element(MshKeep kind, std::uint64_t element_tag, const std::ui
     f.polygons.push_back(std::move(polygon));
     facets_.push_back(std::move(f));
     facet_markers_.push_back(marker);
+    facet_physical_.push_back(physical);
     return;
   }
 
@@ -149,17 +150,30 @@ void MshMesh::add_element(MshKeep kind, std::uint64_t element_tag, const std::ui
       if (index[a] == index[b]) fail("uses node tag " + std::to_string(nodes[a]) + " twice");
   for (int c = 0; c < k; ++c) tets_.push_back(index[k == 10 ? kFromGmsh[c] : c]);
   tet_markers_.push_back(marker);
+  tet_physical_.push_back(physical);
 }
 
 void MshMesh::set_facet_markers(std::size_t begin, std::size_t end, int marker) {
   std::fill(facet_markers_.begin() + begin, facet_markers_.begin() + end, marker);
+  std::fill(facet_physical_.begin() + begin, facet_physical_.begin() + end, 1);
 }
 
 void MshMesh::set_tet_markers(std::size_t begin, std::size_t end, int marker) {
   std::fill(tet_markers_.begin() + begin, tet_markers_.begin() + end, marker);
+  std::fill(tet_physical_.begin() + begin, tet_physical_.begin() + end, 1);
 }
 
-void MshMesh::install(MeshData& m) {
+void MshMesh::install(MeshData& m, const MshNamedValues& names) {
+  auto named = [&](int dim, int tag, bool physical, double& value) {
+    if (!physical) return;
+    auto it = names.find({dim, tag});
+    if (it != names.end()) value = it->second;
+  };
+  for (std::size_t f = 0; f < facet_markers_.size(); ++f) {
+    double v = facet_markers_[f];
+    named(2, facet_markers_[f], facet_physical_[f], v);
+    facet_markers_[f] = static_cast<int>(v);  // "marker" names hold integers only
+  }
   m.first_number = 1;
   m.points = std::move(points_);
   m.num_point_attributes = 0;
@@ -173,6 +187,8 @@ void MshMesh::install(MeshData& m) {
   m.corners_per_tet = corners_per_tet_ == 10 ? 10 : 4;
   m.num_tet_attributes = tet_markers_.empty() ? 0 : 1;
   m.tet_attributes.assign(tet_markers_.begin(), tet_markers_.end());
+  for (std::size_t t = 0; t < tet_markers_.size(); ++t)
+    named(3, tet_markers_[t], tet_physical_[t], m.tet_attributes[t]);
   m.tet_volumes.clear();
   m.neighbors.clear();
 }

@@ -10,6 +10,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <map>
 #include <utility>
 #include <vector>
 
@@ -18,6 +19,11 @@
 #include "tetmesh/mesh_data.h"
 
 namespace tetmesh::io {
+
+// Values named by $PhysicalNames "marker <integer>" (dimension 2) and "region <number>"
+// (dimension 3), by (dimension, physical tag): how tetmesh -GG writes markers and region
+// attributes that are not positive whole numbers, which gmsh's tags must be.
+using MshNamedValues = std::map<std::pair<int, int>, double>;
 
 class MshMesh {
  public:
@@ -31,18 +37,20 @@ class MshMesh {
   void finish_nodes();
 
   // --- elements ($Elements) --------------------------------------------------------------
-  // `nodes` holds the element's node tags in gmsh order (3, 4, 4 or 10 of them, by `kind`).
+  // `nodes` holds the element's node tags in gmsh order (3, 4, 4 or 10 of them, by `kind`);
+  // `physical`: the marker is a physical tag (not an entity's), which a name may give a value.
   void add_element(MshKeep kind, std::uint64_t element_tag, const std::uint64_t* nodes, int marker,
-                   std::size_t offset);
+                   bool physical, std::size_t offset);
   std::size_t num_facets() const { return facets_.size(); }
   std::size_t num_tets() const { return tet_markers_.size(); }
-  // The markers of facets / tets [begin, end), for MSH 4.1 where they are known only once
-  // the $Entities section (which may come later) is read.
+  // The markers of facets / tets [begin, end), physical tags, for MSH 4.1 where they are
+  // known only once the $Entities section (which may come later) is read.
   void set_facet_markers(std::size_t begin, std::size_t end, int marker);
   void set_tet_markers(std::size_t begin, std::size_t end, int marker);
 
-  // Replaces the points, facets and tets of `m` (numbering 1, as gmsh's tags usually are).
-  void install(MeshData& m);
+  // Replaces the points, facets and tets of `m` (numbering 1, as gmsh's tags usually are);
+  // physical tags with a named value take that value.
+  void install(MeshData& m, const MshNamedValues& names);
 
  private:
   int node_index(std::uint64_t tag, std::uint64_t element_tag, std::size_t offset) const;
@@ -58,8 +66,10 @@ class MshMesh {
 
   std::vector<Facet> facets_;
   std::vector<int> facet_markers_;
+  std::vector<char> facet_physical_;
   std::vector<int> tets_;
   std::vector<int> tet_markers_;
+  std::vector<char> tet_physical_;
   int corners_per_tet_ = 0;
 };
 

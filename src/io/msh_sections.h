@@ -14,6 +14,11 @@
 
 namespace tetmesh::io {
 
+// --- both versions (msh_physical_names.cpp) ---------------------------------------------------
+// $PhysicalNames (text in binary files too): the values of "marker <integer>" (dimension 2) and
+// "region <number>" (dimension 3) names; other names are not used.
+void read_msh_physical_names(MshCursor& c, MshNamedValues& names);
+
 // --- MSH 2.2 (msh2_sections.cpp) -----------------------------------------------------------
 void read_msh2_nodes(MshCursor& c, MshMesh& mesh);
 // Markers: an element's first tag (its physical group), or where that is 0 (no physical

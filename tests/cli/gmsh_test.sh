@@ -54,6 +54,16 @@ run "$TETMESH" -pQ "$WORK/cut.msh"
 expect_rc 3 "tetmesh -p of a truncated binary .msh"
 expect_err "cut.msh: byte " "tetmesh -p of a truncated binary .msh"
 
+# tetmesh's own -GG output reads back with its markers and region attributes (bar2: -2 -1 0,
+# -10 -20, kept in gmsh as physical names): it conforms to bar2.poly, regions and all.
+cp "$SRC/tests/data/bar2.poly" "$WORK/"
+run "$TETMESH" -pAQGG "$WORK/bar2.poly"
+expect_rc 0 "-pAQGG bar2.poly"
+run "$TETCHECK" "$WORK/bar2.1.msh" --plc "$WORK/bar2.poly" --regions
+expect_rc 0 "tetcheck bar2.1.msh --plc bar2.poly --regions"
+expect_out "PASS  face_markers" "tetcheck bar2.1.msh --plc bar2.poly --regions"
+expect_out "PASS  regions" "tetcheck bar2.1.msh --plc bar2.poly --regions"
+
 # -r reads TetGen meshes and Medit .mesh, not .msh.
 cp "$G/box_v41.msh" "$WORK/box.msh"
 run "$TETMESH" -rQ "$WORK/box.msh"

@@ -1,6 +1,7 @@
 // -GG output read back by the library's own .msh reader (read_msh, written independently):
 // points bit for bit, tets with their corners in order (also 10-node ones, through both
-// programs' node-order tables), physical tags as tet attributes and facet markers.
+// programs' node-order tables), region attributes and facet markers exactly (the reader takes
+// the values of the "region <a>" / "marker <m>" physical names the writer gives tags to).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -41,18 +42,16 @@ TEST(gmsh_round_trip, points_tets_regions_and_markers) {
   m.points = {0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1, 0.1, 0.2, -1e-7, 1.0 / 3, 2e300, -0.0};
   m.tets = {0, 1, 2, 3, 0, 2, 1, 4, 1, 2, 3, 5};
   m.num_tet_attributes = 1;
-  m.tet_attributes = {-10, 7, 3};  // physical tags: -10 -> 8 (after 7), 7 -> 7, 3 -> 3
+  m.tet_attributes = {-10, 7, 3};  // physical tags: -10 -> 8 (after 7, "region -10"), 7, 3
   m.trifaces = {0, 1, 3, 1, 2, 3, 0, 2, 4};
-  m.triface_markers = {-1, 2, -1};  // -1 -> 3, 2 -> 2
+  m.triface_markers = {-1, 2, -1};  // -1 -> 3 ("marker -1"), 2 -> 2
   const MeshData back = write_and_read(m, "regions.msh");
   ASSERT_EQ(back.points.size(), m.points.size());
   for (std::size_t i = 0; i < m.points.size(); ++i) EXPECT_EQ(back.points[i], m.points[i]) << i;
   EXPECT_TRUE(std::signbit(back.points[17]));  // -0 stays -0
-  MeshData expected = m;
-  expected.tet_attributes = {8, 7, 3};
-  EXPECT_EQ(tets_of(back), tets_of(expected));
+  EXPECT_EQ(tets_of(back), tets_of(m));
   ASSERT_EQ(back.facets.size(), 3u);
-  std::multimap<std::vector<int>, int> faces, want{{{0, 1, 3}, 3}, {{1, 2, 3}, 2}, {{0, 2, 4}, 3}};
+  std::multimap<std::vector<int>, int> faces, want{{{0, 1, 3}, -1}, {{1, 2, 3}, 2}, {{0, 2, 4}, -1}};
   for (std::size_t f = 0; f < back.facets.size(); ++f) {
     ASSERT_EQ(back.facets[f].polygons.size(), 1u);
     faces.emplace(back.facets[f].polygons[0], back.facet_markers.at(f));

@@ -502,4 +502,22 @@ TEST(msh_format, read_msh_names_the_path) {
   EXPECT_NE(error_of([&] { io::read_msh(path + ".missing", m); }, tetmesh::ErrorKind::Io), "");
 }
 
+// tetmesh -GG names the groups of markers and attributes that are not positive integers
+// "marker <m>" / "region <a>"; those values come back. A name on a tag that is no physical
+// group of the element (2.2's elementary-tag fallback, 4.1's entity tag) changes nothing.
+TEST(msh_format, marker_and_region_names_give_their_values) {
+  const std::string names =
+      "$PhysicalNames\n4\n2 7 \"marker -3\"\n2 2 \"marker 9\"\n3 3 \"region 0.5\"\n"
+      "3 1 \"region x\"\n$EndPhysicalNames\n";
+  for (const std::string& text : {msh41(false), msh41(true, true), msh22(false), msh22(true)}) {
+    std::size_t at = text.find("$EndMeshFormat\n") + 15;
+    MeshData m = parsed(text.substr(0, at) + names + text.substr(at));
+    EXPECT_EQ(m.facet_markers, (std::vector<int>{-3, -3, 2}));
+    EXPECT_EQ(m.tet_attributes, (std::vector<double>{0.5, 0.5}));
+  }
+  EXPECT_NE(parse_error(kHead22 + "$PhysicalNames\n1\n2 7 unquoted\n$EndPhysicalNames\n")
+                .find("bad.msh:6: expected physical name in double quotes"),
+            std::string::npos);
+}
+
 }  // namespace
