@@ -14,8 +14,8 @@ namespace tetmesh {
 using LogSink = std::function<void(std::string_view line)>;
 
 // Receives the run's progress: the phase under way and the fraction of it done, in [0, 1].
-// Phases, in order: "delaunay" (point sets and PLCs), then for PLCs "segments", "facets" and
-// "regions" (carving), then "output". Each phase starts with fraction 0, is reported at most
+// Phases, in order: for PLCs "plc" (checking facets and intersections) first; "delaunay";
+// for PLCs "segments", "facets" and "regions" (carving); then "output". Each phase starts with fraction 0, is reported at most
 // about every 1%, and ends with 1. Called on the thread that called tetrahedralize(). Return
 // false to cancel: the run stops soon after and tetrahedralize() throws Error{Cancelled}.
 using ProgressCallback = std::function<bool(std::string_view phase, double fraction)>;

@@ -33,8 +33,9 @@ def tetrahedralize(points, facets=None, *, switches="", holes=None, regions=None
     switches TetGen switch string, e.g. "pq1.414a0.1", "pA", "nfe" (leading '-' optional).
     holes    (h,3) hole points; regions (r,5) x,y,z,attribute,max_volume or (r,4).
     markers  one boundary marker per facet (they become face_markers).
-    progress None, or progress(phase, fraction) called during the run (phases "delaunay",
-             "segments", "facets", "regions", "output"; fraction in [0, 1]); returning False
+    progress None, or progress(phase, fraction) called during the run (phases "plc" for
+             PLCs, "delaunay", then for PLCs "segments", "facets", "regions", then "output";
+             fraction in [0, 1]); returning False
              cancels it with tetmesh.Error(kind "cancelled"), an exception it raises stops the
              run and propagates. Ctrl-C (KeyboardInterrupt) stops a run too.
     Returns a Mesh; its stats hold counts and the log lines. Raises tetmesh.Error (kind

@@ -119,6 +119,7 @@ MeshData mesh_plc(const Options& options, const MeshData& in, const LogSink& log
   const bool talk = !options.quiet && static_cast<bool>(log);
   const Clock::time_point start = Clock::now();
   if (talk) log("Opening the PLC: checking facets and segments...");
+  progress.begin("plc", 0);
   plc::Plc plc = plc::build_plc(in, options);
   const std::vector<plc::FacetTriangle> facet_triangles = plc::facet_triangles(plc);
   refuse_intersections(plc, facet_triangles);

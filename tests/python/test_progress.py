@@ -12,7 +12,8 @@ def test_progress_reports_phases_in_order():
                            CUBE_QUADS, switches="Q",
                            progress=lambda phase, fraction: calls.append((phase, fraction)))
     phases = [p for i, (p, _) in enumerate(calls) if i == 0 or calls[i - 1][0] != p]
-    assert phases[0] == "delaunay" and phases[-1] == "output"
+    # Facets make it a PLC run: its checks come first, then the recovery phases.
+    assert phases == ["plc", "delaunay", "segments", "facets", "regions", "output"]
     assert all(0.0 <= f <= 1.0 for _, f in calls)
     assert len(phases) == len(set(phases))  # each phase once, in one block
 

@@ -113,7 +113,7 @@ TEST(Progress, TwoPartInsertionReportsAndCancels) {
 
 TEST(Progress, PlcPhases) {
   const std::vector<Report> reports = run_recorded("pAQ", bar2(), nullptr);
-  expect_phases(reports, {"delaunay", "segments", "facets", "regions", "output"});
+  expect_phases(reports, {"plc", "delaunay", "segments", "facets", "regions", "output"});
 }
 
 // Cancelling at every single report, in turn: each run ends with Error{Cancelled} naming the
