@@ -29,6 +29,12 @@ struct LocalDelaunayCounts {
 LocalDelaunayCounts local_delaunay_faces(Context& ctx, Offenders& out, const std::string& failure,
                                          const PlcFacets* plc);
 
+// Screens run before everything else (check_inputs.cpp): "coordinates" fails when a mesh point
+// is not finite (the caller then runs nothing else); check_input_plc throws Error{Input} when
+// the input refers to points it lacks or has non-finite coordinates.
+CheckResult check_finite_points(const tetmesh::MeshData& mesh, std::size_t max_offenders);
+void check_input_plc(const tetmesh::MeshData& input);
+
 // validity (check_indices.cpp, check_orientation.cpp, check_faces.cpp, check_boundary.cpp,
 // check_volume.cpp)
 CheckResult check_indices(Context& ctx);

@@ -18,6 +18,9 @@ struct NamedCheck {
 
 std::vector<CheckResult> verify_mesh(const tetmesh::MeshData& mesh, const tetmesh::MeshData* input,
                                      const VerifyRequest& req) {
+  if (input) check_input_plc(*input);
+  CheckResult finite = check_finite_points(mesh, req.max_offenders);
+  if (!finite.passed) return {finite};
   Context ctx(mesh, input, req);
   std::vector<CheckResult> out;
   auto wanted = [&req](const char* name) {

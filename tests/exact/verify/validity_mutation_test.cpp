@@ -3,10 +3,12 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <random>
 #include <string>
 
 #include "exact/verify/verify_fixtures.h"
+#include "tetmesh/error.h"
 
 namespace {
 
@@ -243,6 +245,42 @@ TEST(verify_validity, text_and_json_use_the_file_numbering) {
   std::string json = tetverify::to_json(results, 1);
   EXPECT_NE(json.find("\"passed\": false"), std::string::npos);
   EXPECT_NE(json.find("\"kind\": \"tet\", \"id\": 3"), std::string::npos) << json;
+}
+
+}  // namespace
+
+namespace {
+
+// Screens before the checks: non-finite mesh points are one failed check, a malformed input
+// PLC is an input error (it crashed the PLC checks before).
+TEST(verify_validity, non_finite_point_is_the_one_failed_check) {
+  for (double bad : {std::nan(""), HUGE_VAL, -HUGE_VAL}) {
+    MeshData m = star_mesh();
+    m.points[3 * 2 + 1] = bad;
+    auto results = verify_mesh(m, nullptr, everything());
+    ASSERT_EQ(results.size(), 1u);
+    EXPECT_EQ(results[0].name, "coordinates");
+    EXPECT_FALSE(results[0].passed);
+    ASSERT_EQ(results[0].offenders.size(), 1u);
+    EXPECT_EQ(results[0].offenders[0].id, 2);
+  }
+}
+
+TEST(verify_validity, malformed_input_plc_is_an_input_error) {
+  const MeshData m = star_mesh();
+  MeshData plc;
+  plc.points = m.points;
+  plc.facets.push_back({{{0, 1, 999}}, {}});
+  try {
+    verify_mesh(m, &plc, everything());
+    ADD_FAILURE() << "no error";
+  } catch (const tetmesh::Error& e) {
+    EXPECT_EQ(e.kind(), tetmesh::ErrorKind::Input);
+    EXPECT_NE(std::string(e.what()).find("refers to point 999"), std::string::npos) << e.what();
+  }
+  plc.facets[0].polygons[0] = {0, 1, 2};
+  plc.points[4] = std::nan("");
+  EXPECT_THROW(verify_mesh(m, &plc, everything()), tetmesh::Error);
 }
 
 }  // namespace

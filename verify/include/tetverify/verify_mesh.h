@@ -22,7 +22,9 @@
 //   A tet (a, b, c, d) is positive when d lies on the positive side of the plane through a, b, c
 //   (CGAL::orientation == POSITIVE, i.e. det(b-a, c-a, d-a) > 0). Debian's tetgen 1.6 writes
 //   positive tets; every tet must be positive.
-// Never throws for a broken mesh (that is a failed check); throws std::bad_alloc only.
+// Never throws for a broken mesh (that is a failed check; a mesh point that is not a finite
+// number gives the one failed check "coordinates"). Throws tetmesh::Error{Input} for an input
+// that refers to points it lacks or has non-finite coordinates, and std::bad_alloc.
 // PLC input: `input` has facets (polygons of point indices into input->points, facet holes),
 // optionally facet_markers, holes, regions and .var constraints. Mesh vertices are matched to
 // input points by exact coordinates, so the mesh may number its points differently.
