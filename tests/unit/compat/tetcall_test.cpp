@@ -7,11 +7,17 @@
 #include "tetmesh/error.h"
 #include "tetmesh/io.h"
 
-int tetcall_main();
+int tetcall_main(int argc, char* argv[]);
 
 namespace fs = std::filesystem;
 
 namespace {
+
+void run_tetcall() {
+  char name[] = "tetcall";
+  char* argv[] = {name, nullptr};
+  tetcall_main(1, argv);
+}
 
 // Runs the test body inside a fresh scratch directory (tetcall writes into the cwd).
 class InScratchDir : public ::testing::Test {
@@ -35,7 +41,7 @@ class InScratchDir : public ::testing::Test {
 
 TEST_F(InScratchDir, TetcallSavesItsInputPlc) {
   try {
-    tetcall_main();
+    run_tetcall();
   } catch (const tetmesh::Error&) {
     // -p is checked separately below; the input files are written before meshing.
   }
@@ -58,7 +64,7 @@ TEST_F(InScratchDir, TetcallSavesItsInputPlc) {
 // refuse clearly rather than return a mesh that ignores the quality bound.
 TEST_F(InScratchDir, TetcallMeshingRefusesUntilRefinementLands) {
   try {
-    tetcall_main();
+    run_tetcall();
     FAIL() << "tetrahedralize(\"pq1.414a0.1\") returned without -q support";
   } catch (const tetmesh::Error& e) {
     EXPECT_EQ(e.kind(), tetmesh::ErrorKind::NotImplemented);
@@ -71,7 +77,7 @@ TEST_F(InScratchDir, TetcallMeshingRefusesUntilRefinementLands) {
 // and its two marked end facets come back.
 TEST_F(InScratchDir, TetgenioPlcMeshesWithP) {
   try {
-    tetcall_main();
+    run_tetcall();
   } catch (const tetmesh::Error&) {
   }
   tetgenio in, out;
