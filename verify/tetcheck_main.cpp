@@ -75,17 +75,18 @@ bool ends_with(const std::string& s, const std::string& e) {
   return s.size() > e.size() && s.compare(s.size() - e.size(), e.size(), e) == 0;
 }
 
-// The PLC file by its extension, and X.var beside it.
+// The PLC file by its extension (the library's by-extension reader), and X.var beside it.
 void read_plc(const std::string& path, tetmesh::MeshData& plc) {
-  std::string stem = path.substr(0, path.rfind('.'));
-  if (ends_with(path, ".poly")) tetmesh::io::read_poly(path, plc);
-  else if (ends_with(path, ".smesh")) tetmesh::io::read_smesh(path, plc);
-  else if (ends_with(path, ".off")) tetmesh::io::read_off(path, plc);
-  else if (ends_with(path, ".stl")) tetmesh::io::read_stl(path, plc);
-  else if (ends_with(path, ".ply")) tetmesh::io::read_ply(path, plc);
-  else if (ends_with(path, ".mesh")) tetmesh::io::read_medit(path, plc);
-  else if (ends_with(path, ".msh")) tetmesh::io::read_msh(path, plc);
-  else throw std::runtime_error(path + ": unknown PLC format (want .poly .smesh .off .stl .ply .mesh .msh)");
+  using tetmesh::io::FileFormat;
+  switch (tetmesh::io::format_of(path)) {
+    case FileFormat::Poly: case FileFormat::Smesh: case FileFormat::Off: case FileFormat::Stl:
+    case FileFormat::Ply: case FileFormat::Medit: case FileFormat::Msh:
+      break;
+    default:
+      throw std::runtime_error(path + ": unknown PLC format (want .poly .smesh .off .stl .ply .mesh .msh)");
+  }
+  plc = tetmesh::io::read_by_extension(path);
+  const std::string stem = path.substr(0, path.rfind('.'));
   if (exists(stem + ".var")) tetmesh::io::read_var(stem + ".var", plc);
 }
 
