@@ -4,6 +4,8 @@
 #include <string>
 
 #include "cdt/recovery.h"
+#include "cdt/split_beside_vertex.h"
+#include "io/c_number.h"
 #include "tetmesh/error.h"
 
 namespace tetmesh::cdt {
@@ -69,19 +71,32 @@ void Recovery::split_subsegment(int segment, std::size_t index) {
   const double pa[3] = {mesh_.point(a)[0], mesh_.point(a)[1], mesh_.point(a)[2]};
   const double pb[3] = {mesh_.point(b)[0], mesh_.point(b)[1], mesh_.point(b)[2]};
   // A few fallback fractions for the rare split point that rounds onto a vertex or that no
-  // valid cavity accepts.
-  const double fractions[] = {split_fraction(mesh_, a, b), 0.5, 0.375, 0.625, 0.3, 0.7};
-  for (double t : fractions) {
-    double x[3];
-    for (int k = 0; k < 3; ++k) x[k] = pa[k] + t * (pb[k] - pa[k]);
+  // valid cavity accepts; after the first that rounds onto a vertex, points beside it.
+  std::vector<Point3> tries;
+  for (double t : {split_fraction(mesh_, a, b), 0.5, 0.375, 0.625, 0.3, 0.7})
+    tries.push_back({pa[0] + t * (pb[0] - pa[0]), pa[1] + t * (pb[1] - pa[1]),
+                     pa[2] + t * (pb[2] - pa[2])});
+  const plc::Segment& whole = plc_.segments[static_cast<std::size_t>(segment)];
+  bool blocked = false;
+  Point3 blocker{};
+  for (std::size_t i = 0; i < tries.size(); ++i) {
+    const Point3 x = tries[i];
     if ((x[0] == pa[0] && x[1] == pa[1] && x[2] == pa[2]) ||
         (x[0] == pb[0] && x[1] == pb[1] && x[2] == pb[2]))
       continue;
     for (int f : plc_.segments[static_cast<std::size_t>(segment)].facets) {
-      unmark_facet_subfaces_near(f, x, a, b);
+      unmark_facet_subfaces_near(f, x.data(), a, b);
     }
-    const VertexId s = mesh_.add_point(x, PointKind::OnSegment, segment);
+    const VertexId s = mesh_.add_point(x.data(), PointKind::OnSegment, segment);
     const InsertStatus status = mesh_.insert_vertex(s, mesh_.tet_of_vertex(a));
+    if (status == InsertStatus::Duplicate && !blocked) {
+      blocked = true;
+      blocker = x;
+      const std::vector<Point3> beside = split_points_beside(
+          x.data(), plc_.point(whole.a), plc_.point(whole.b), pa, pb);
+      tries.insert(tries.begin() + static_cast<std::ptrdiff_t>(i) + 1, beside.begin(),
+                   beside.end());
+    }
     if (status != InsertStatus::Inserted) {
       mesh_.drop_last_point();
       continue;
@@ -97,16 +112,25 @@ void Recovery::split_subsegment(int segment, std::size_t index) {
     return;
   }
   const int first = plc_.first_number;
+  auto number = [&](int v) {
+    return std::to_string(plc_.input_of_vertex[static_cast<std::size_t>(v)] + first);
+  };
+  const std::string name = "segment " + number(whole.a) + "-" + number(whole.b);
+  if (!blocked)
+    throw Error(ErrorKind::Infeasible,
+                "cannot split " + name + ": no split point near its middle can be inserted");
+  // The vertex the split rounded onto (searched only here, on the way out).
+  std::string vertex = "a Steiner point";
+  for (std::size_t v = 0; v < plc_.num_vertices(); ++v)
+    if (plc_.point(static_cast<int>(v))[0] == blocker[0] &&
+        plc_.point(static_cast<int>(v))[1] == blocker[1] &&
+        plc_.point(static_cast<int>(v))[2] == blocker[2])
+      vertex = "point " + number(static_cast<int>(v));
   throw Error(ErrorKind::Infeasible,
-              "cannot split segment " +
-                  std::to_string(plc_.input_of_vertex[static_cast<std::size_t>(
-                                     plc_.segments[static_cast<std::size_t>(segment)].a)] +
-                                 first) +
-                  "-" +
-                  std::to_string(plc_.input_of_vertex[static_cast<std::size_t>(
-                                     plc_.segments[static_cast<std::size_t>(segment)].b)] +
-                                 first) +
-                  ": no split point near its middle can be inserted");
+              "cannot split " + name + ": " + vertex + " at (" + io::c_number(blocker[0], 'g', 17) +
+                  ", " + io::c_number(blocker[1], 'g', 17) + ", " +
+                  io::c_number(blocker[2], 'g', 17) +
+                  ") lies within rounding of it and no split point near it can be inserted");
 }
 
 bool Recovery::subsegment_present(int segment, std::size_t i) {

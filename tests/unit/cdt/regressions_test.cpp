@@ -10,20 +10,24 @@
 
 namespace {
 
-// The split of segment 1-2 rounds exactly onto a loose facet point; the retries once read freed
-// memory. Whatever the outcome, it must be a valid mesh or a clean Infeasible error.
+// Loose point 5 lies half an ulp outside segment 1-2, where the segment's midpoint rounds to.
+// The split once read freed memory on its retry, then ended in "cannot split segment 1-2":
+// the retries along the segment built a chain of rounded split points on a line through
+// point 5, so one subsegment held it exactly. The split now goes beside the point (its
+// reflection across the segment): one Steiner point, a valid mesh conforming to the PLC.
 TEST(Regressions, SplitPointRoundsOntoLooseVertex) {
   tetmesh::MeshData in;
   tetmesh::io::read_poly(
       std::string(TETMESH_SOURCE_DIR) + "/corpora/regressions/split-point-rounds-onto-loose-vertex.poly",
       in);
-  try {
-    const tetmesh::MeshData out = tetmesh::tetrahedralize("pQ", in);
-    EXPECT_TRUE(tetmesh::check::check_mesh(out, 1).passed());
-  } catch (const tetmesh::Error& e) {
-    EXPECT_EQ(e.kind(), tetmesh::ErrorKind::Infeasible) << e.what();
-    EXPECT_NE(std::string(e.what()).find("segment 1-2"), std::string::npos) << e.what();
-  }
+  const tetmesh::MeshData out = tetmesh::tetrahedralize("pQCC", in);
+  EXPECT_TRUE(tetmesh::check::check_mesh(out, 1).passed());
+  ASSERT_EQ(out.num_points(), 5u);  // the four corners and the split point (point 5 is outside)
+  const double* split = &out.points[3 * 4];
+  EXPECT_EQ(split[0], 0.5);
+  EXPECT_EQ(split[1], 1.0000000000000002);  // one ulp above 1: below point 5, across the segment
+  EXPECT_EQ(split[2], 0.0);
+  EXPECT_EQ(out.num_tets(), 2u);
 }
 
 // -J keeps every input point, duplicates included, in input order (TetGen -pJ), with the
