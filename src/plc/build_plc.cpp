@@ -8,14 +8,13 @@
 #include <string>
 #include <utility>
 
-#include "plc/ear_clipping.h"
 #include "plc/facet_plane.h"
 #include "plc/merge_points.h"
+#include "plc/nearly_planar.h"
 #include "plc/plc.h"
 #include "plc/plc_segments.h"
 #include "plc/plc_text.h"
 #include "plc/polygon_checks.h"
-#include "plc/projection.h"
 #include "plc/split_segments.h"
 #include "tetmesh/error.h"
 
@@ -28,32 +27,6 @@ std::string point_list(const std::array<int, 3>& plane, const MergedPoints& merg
   for (int v : plane)
     list += (list.empty() ? "" : " ") + std::to_string(merged.input_of_vertex[v] + first_number);
   return list;
-}
-
-// A facet planar only within the tolerance becomes its polygon's triangles, each exactly
-// planar. Only a facet that is one polygon can be cut so: with holes, isolated points,
-// segments or several polygons its triangles would have to come from a facet triangulation.
-void replace_by_triangles(const std::vector<double>& points, const PlcFacet& facet,
-                          int first_number, const std::string& why, std::vector<PlcFacet>& out) {
-  const std::string name = facet_name(facet.input_facet, first_number);
-  if (facet.polygons.size() != 1 || facet.polygons[0].size() < 3 || !facet.holes.empty())
-    throw Error(ErrorKind::Input, name + " is only nearly planar (" + why +
-                                      ") and is not a single polygon; make it exactly planar");
-  std::vector<std::array<int, 3>> triangles = ear_clip(points, facet.polygons[0], facet.drop_axis);
-  if (triangles.empty())
-    throw Error(ErrorKind::Input,
-                name + " is only nearly planar (" + why + ") and cannot be cut into triangles");
-  for (const auto& t : triangles) {
-    PlcFacet piece;
-    piece.polygons = {{t[0], t[1], t[2]}};
-    piece.marker = facet.marker;
-    piece.input_facet = facet.input_facet;
-    piece.plane = t;
-    const double* p = points.data();
-    piece.drop_axis = projection_axis(p + 3 * std::size_t(t[0]), p + 3 * std::size_t(t[1]),
-                                      p + 3 * std::size_t(t[2]));
-    out.push_back(std::move(piece));
-  }
 }
 
 }  // namespace
@@ -115,7 +88,7 @@ Plc build_plc(const MeshData& in, const Options& options) {
     if (flat.exact)
       plc.facets.push_back(std::move(facet));
     else
-      replace_by_triangles(plc.points, facet, first, why, plc.facets);
+      replace_by_triangles(plc, facet, merged, why, plc.facets);
   }
 
   split_edges_at_vertices(plc.points, plc.facets);

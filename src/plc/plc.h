@@ -5,9 +5,10 @@
 //  * vertices are distinct: exactly duplicated input points are merged into the first one
 //    (vertex_of_input maps every input point to its vertex);
 //  * every facet is exactly planar (orient3d of any four of its vertices is 0) and spans a
-//    plane (it has three non-collinear vertices). A polygon that is planar only within -T is
-//    replaced by its triangles, each then a facet of its own with the same marker (only a
-//    facet that is one polygon without holes can be; others nearly planar are refused);
+//    plane (it has three non-collinear vertices). A facet that is planar only within -T is
+//    replaced by its triangles (nearly_planar.h: its polygons, holes, segments and points
+//    triangulated together in its projection), each then a facet of its own with the same
+//    marker and input facet;
 //  * polygons have no repeated corner, no zero-length edge and no zero area (a polygon of 3 or
 //    more corners); 1-corner polygons are isolated points in their facet, 2-corner ones
 //    segments in their facet;

@@ -278,12 +278,148 @@ TEST(BuildPlc, NearlyPlanarLShapeIsCutIntoItsTriangles) {
   EXPECT_EQ(plc.segments.size(), 9u);  // six sides and three diagonals
 }
 
-TEST(BuildPlc, NearlyPlanarFacetWithHolesIsRefused) {
-  MeshData m = one_facet({0, 0, 0, 2, 0, 0, 2, 2, 1e-12, 0, 2, 0}, {{0, 1, 2, 3}});
-  m.facets[0].holes = {1, 1, 0};
+// The facets' triangles projected to z = 0: their total area, and whether any has `v` as a
+// corner (every facet must be a triangle, every triangle from input facet 1 with marker 7).
+struct Pieces {
+  double area = 0;
+  std::size_t count = 0;
+};
+Pieces triangles_of(const Plc& plc) {
+  Pieces p;
+  for (const PlcFacet& f : plc.facets) {
+    EXPECT_EQ(f.marker, 7);
+    EXPECT_EQ(f.input_facet, 0);
+    EXPECT_EQ(f.polygons.size(), 1u);
+    EXPECT_EQ(f.polygons[0].size(), 3u);
+    if (f.polygons.size() != 1 || f.polygons[0].size() != 3) continue;
+    const auto& t = f.polygons[0];
+    const double *a = plc.point(t[0]), *b = plc.point(t[1]), *c = plc.point(t[2]);
+    p.area += std::fabs((b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0])) / 2;
+    ++p.count;
+  }
+  return p;
+}
+
+bool is_corner(const Plc& plc, int v) {
+  for (const PlcFacet& f : plc.facets)
+    for (const auto& polygon : f.polygons)
+      if (std::find(polygon.begin(), polygon.end(), v) != polygon.end()) return true;
+  return false;
+}
+
+// A 4 x 4 square in z = 0 with corner 3 raised 1e-12 (planar within -T 1e-8, not exactly),
+// marker 7; more points and polygons are added by the tests.
+MeshData nearly_planar_square(std::vector<double> more_points,
+                              std::vector<std::vector<int>> more_polygons) {
+  std::vector<double> points = {0, 0, 0, 4, 0, 0, 4, 4, 1e-12, 0, 4, 0};
+  points.insert(points.end(), more_points.begin(), more_points.end());
+  std::vector<std::vector<int>> polygons = {{0, 1, 2, 3}};
+  polygons.insert(polygons.end(), more_polygons.begin(), more_polygons.end());
+  MeshData m = one_facet(points, polygons);
+  m.facet_markers = {7};
+  return m;
+}
+
+TEST(BuildPlc, NearlyPlanarFacetWithAHoleIsTriangulatedTogether) {
+  // The inner square 5-8 with a hole point: the triangles cover the ring between them.
+  MeshData m = nearly_planar_square({1, 1, 0, 3, 1, 0, 3, 3, 0, 1, 3, 0}, {{4, 5, 6, 7}});
+  m.facets[0].holes = {2, 2, 0};
+  Plc plc = build(m);
+  const Pieces p = triangles_of(plc);
+  EXPECT_EQ(p.count, plc.facets.size());
+  EXPECT_DOUBLE_EQ(p.area, 12.0);
+  for (const PlcFacet& f : plc.facets) {
+    double c[2] = {0, 0};
+    for (int v : f.polygons[0])
+      for (int k = 0; k < 2; ++k) c[k] += plc.point(v)[k] / 3;
+    EXPECT_FALSE(c[0] > 1 && c[0] < 3 && c[1] > 1 && c[1] < 3) << "a triangle in the hole";
+  }
+  // Every edge of both squares is a segment of one triangle (the facet's boundary).
+  const int sides[8][2] = {{0, 1}, {1, 2}, {2, 3}, {3, 0}, {4, 5}, {5, 6}, {6, 7}, {7, 4}};
+  for (const auto& e : sides) {
+    ASSERT_TRUE(has_segment(plc, e[0], e[1])) << e[0] << "-" << e[1];
+    for (const Segment& s : plc.segments)
+      if (s.a == std::min(e[0], e[1]) && s.b == std::max(e[0], e[1])) {
+        EXPECT_EQ(s.facets.size(), 1u);
+      }
+  }
+}
+
+TEST(BuildPlc, NearlyPlanarFacetKeepsItsSegmentsAndPoints) {
+  // A 2-corner polygon from corner 2 to corner 4 (a diagonal) and an isolated point 5 inside.
+  MeshData m = nearly_planar_square({3, 3, 0}, {{1, 3}, {4}});
+  Plc plc = build(m);
+  const Pieces p = triangles_of(plc);
+  EXPECT_EQ(p.count, plc.facets.size());
+  EXPECT_DOUBLE_EQ(p.area, 16.0);
+  EXPECT_TRUE(is_corner(plc, 4));
+  ASSERT_TRUE(has_segment(plc, 1, 3));
+  for (const Segment& s : plc.segments)
+    if (s.a == 1 && s.b == 3) {
+      EXPECT_EQ(s.facets.size(), 2u);  // triangles on both sides
+    }
+}
+
+TEST(BuildPlc, NearlyPlanarFacetPointOutsideItsPolygonsIsLeftLoose) {
+  MeshData m = nearly_planar_square({5, 1, 0}, {{4}});
+  Plc plc = build(m);
+  EXPECT_DOUBLE_EQ(triangles_of(plc).area, 16.0);
+  EXPECT_FALSE(is_corner(plc, 4));
+  EXPECT_EQ(plc.num_vertices(), 5u);  // still a vertex of the PLC
+}
+
+TEST(BuildPlc, NearlyPlanarFacetBeyondToleranceIsStillRefused) {
+  MeshData m = nearly_planar_square({1, 1, 0, 3, 1, 0, 3, 3, 0, 1, 3, 0}, {{4, 5, 6, 7}});
+  m.points[3 * 2 + 2] = 0.01;  // corner 3 raised 0.01: inner corner 7 is the farthest off
+  EXPECT_EQ(refusal(m).rfind("facet 1 is not planar: point 7 is off the plane of points 1 3 2 (", 0),
+            0u)
+      << refusal(m);
+}
+
+// What follows "cannot be cut into triangles: " in a refusal ("" when it is not one).
+std::string why_not_cut(const std::string& refusal) {
+  const std::string lead = " and cannot be cut into triangles: ";
+  const std::size_t at = refusal.find(lead);
+  return at == std::string::npos ? "" : refusal.substr(at + lead.size());
+}
+
+TEST(BuildPlc, NearlyPlanarFacetPointOnAnEdgeOnlyInProjectionIsRefused) {
+  // Point 5 projects onto edge 2-3 (x = 4) but lies below that edge, which rises to z = 1e-12.
+  MeshData m = nearly_planar_square({4, 2, 1e-13}, {{4}});
   EXPECT_EQ(refusal(m),
-            "facet 1 is only nearly planar (point 4 off by 5.7e-14 <= tolerance "
-            "1e-8) and is not a single polygon; make it exactly planar");
+            "facet 1 is only nearly planar (point 4 off by 2.8e-14 <= tolerance 1e-8) and "
+            "cannot be cut into triangles: point 5 lies on its edge 2-3 in its projection but "
+            "not in space; make it exactly planar");
+  m.points[3 * 4 + 2] = 5e-13;  // on the edge in space too: the edge is split there
+  Plc plc = build(m);
+  EXPECT_TRUE(has_segment(plc, 1, 4));
+  EXPECT_TRUE(has_segment(plc, 4, 2));
+  EXPECT_FALSE(has_segment(plc, 1, 2));
+  EXPECT_DOUBLE_EQ(triangles_of(plc).area, 16.0);
+}
+
+TEST(BuildPlc, NearlyPlanarFacetWithCrossingPolygonsIsRefused) {
+  // Segment 5-6 crosses edge 1-2 of the square.
+  MeshData m = nearly_planar_square({2, -1, 0, 2, 1, 0}, {{4, 5}});
+  EXPECT_EQ(why_not_cut(refusal(m)),
+            "its polygons cross or touch each other in its projection; make it exactly planar");
+  // A segment outside the square is on no triangle.
+  MeshData outside = nearly_planar_square({5, 1, 0, 5, 2, 0}, {{4, 5}});
+  EXPECT_EQ(why_not_cut(refusal(outside)),
+            "its edge 5-6 is outside its polygons or in a hole, so no triangle has it; make it "
+            "exactly planar");
+}
+
+TEST(BuildPlc, NearlyPlanarFacetHoleTakingEverythingIsRefused) {
+  // The hole point empties the whole square, or with a diagonal the triangle below it (whose
+  // two sides then bound nothing).
+  MeshData m = nearly_planar_square({}, {});
+  m.facets[0].holes = {3, 1, 0};
+  EXPECT_EQ(why_not_cut(refusal(m)), "no triangle is left; make it exactly planar");
+  m.facets[0].polygons.push_back({0, 2});
+  EXPECT_EQ(why_not_cut(refusal(m)),
+            "its edge 1-2 is outside its polygons or in a hole, so no triangle has it; make it "
+            "exactly planar");
 }
 
 TEST(BuildPlc, VertexInsideAnotherFacetsEdgeSplitsIt) {

@@ -1,0 +1,30 @@
+// A facet planar only within -T becomes the triangles of its triangulation, each exactly
+// planar (a facet of its own with the facet's marker and input number).
+//
+// One polygon without holes is cut by ear clipping. Anything else (several polygons, holes,
+// isolated points, segments) is triangulated together: triangulate_2d of the facet's graph in
+// the projection along its drop axis (the largest component of the normal of its plane
+// triple), so every polygon edge and segment is a union of triangle edges and every isolated
+// point inside the polygons a triangle corner. Projection is exact, so the triangles never
+// overlap in it, and lifted to their 3D corners they form a surface without self-intersection.
+// A point left outside every polygon is no longer part of the facet (a loose point).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "plc/merge_points.h"
+#include "plc/plc.h"
+
+namespace tetmesh::plc {
+
+// `plc` holds the points (3 per vertex); `facet` has been checked (polygons, plane, simplicity
+// of each polygon) and found planar only within the tolerance, `why` saying by how much.
+// Appends the triangles to `out`. Throws Error{Input}, naming the facet and the points, when
+// the facet cannot be cut so: its polygons cross or overlap in the projection, a point lies
+// on a polygon edge in the projection but not in space, or a polygon edge or segment is left
+// outside the triangles (in a hole or outside every polygon).
+void replace_by_triangles(const Plc& plc, const PlcFacet& facet, const MergedPoints& merged,
+                          const std::string& why, std::vector<PlcFacet>& out);
+
+}  // namespace tetmesh::plc

@@ -1,0 +1,30 @@
+# Valid PLCs at the edge of what -p handles, meshed and checked by tetcheck --plc:
+#  * corpora/plc/nearly-planar-top-with-hole.poly: a facet of several polygons (a hole, a
+#    point, a segment) planar only within -T is triangulated as a whole; beyond -T it is refused;
+#  * corpora/regressions/split-point-rounds-onto-loose-vertex.poly: a loose point half an ulp
+#    off a segment, where the segment's split point rounds to.
+source "$(dirname "$0")/lib.sh" "$@"
+set -e
+TETCHECK="$(dirname "$TETMESH")/tetcheck"
+[ -x "$TETCHECK" ] || { rc=0; out=""; err=""; fail "tetcheck is not built next to $TETMESH"; }
+
+cp "$SRC/corpora/plc/nearly-planar-top-with-hole.poly" "$WORK/np.poly"
+run "$TETMESH" -pQ "$WORK/np.poly"
+expect_rc 0 "-p nearly planar facet with a hole"
+# The top facet's corner 7 is 2e-8 off: planar within 1e-8 x the box diagonal, not exactly.
+run "$TETCHECK" "$WORK/np.1" --plc "$WORK/np.poly" --cdt --tolerance 1e-8
+expect_rc 0 "tetcheck --tolerance 1e-8 on the nearly planar facet's mesh"
+expect_out "facets_planar_within_tolerance=1" "tetcheck sees the nearly planar facet"
+run "$TETCHECK" "$WORK/np.1" --plc "$WORK/np.poly"
+expect_rc 1 "tetcheck without a tolerance (the facet is not exactly planar)"
+run "$TETMESH" -pQT1e-10 "$WORK/np.poly"
+expect_rc 3 "-pT1e-10: the facet is beyond the tolerance"
+expect_err "facet 6 is not planar: point 11 is off the plane of points 5 7 6" "-pT1e-10 names the facet"
+
+cp "$SRC/corpora/regressions/split-point-rounds-onto-loose-vertex.poly" "$WORK/r.poly"
+run "$TETMESH" -pCCQ "$WORK/r.poly"
+expect_rc 0 "-pCC with a loose point within an ulp of a segment"
+run "$TETCHECK" "$WORK/r.1" --plc "$WORK/r.poly" --cdt
+expect_rc 0 "tetcheck --plc --cdt on the loose-point regression"
+
+finish
