@@ -85,7 +85,12 @@ void read_plc(const std::string& path, tetmesh::MeshData& plc) {
     default:
       throw std::runtime_error(path + ": unknown PLC format (want .poly .smesh .off .stl .ply .mesh .msh)");
   }
-  plc = tetmesh::io::read_by_extension(path);
+  // A .msh PLC as tetmesh reads it: 10-node tets by their corners (their mid-edge nodes are
+  // not points of the PLC).
+  if (tetmesh::io::format_of(path) == FileFormat::Msh)
+    tetmesh::io::read_msh(path, plc, tetmesh::io::MshTet10::ByCorners);
+  else
+    plc = tetmesh::io::read_by_extension(path);
   const std::string stem = path.substr(0, path.rfind('.'));
   if (exists(stem + ".var")) tetmesh::io::read_var(stem + ".var", plc);
 }

@@ -13,9 +13,11 @@ g -2 sphere.geo -format msh22 -bin -o sphere_surface_v22_bin.msh
 g -3 two_boxes.geo -format msh41 -bin -o two_boxes_v41_bin.msh
 g -2 quad_box.geo -format msh41 -o quad_box_v41.msh
 g -3 -order 2 order2.geo -format msh41 -o order2_v41.msh
+g -2 -order 2 sphere.geo -format msh22 -o sphere_order2_v22.msh
 
 # bad/: copies edited to be refused (each a one-line Error{Input} naming the file and line/byte).
 mkdir -p bad
+g -3 hex_box.geo -format msh41 -o bad/hex_box_v41.msh
 head -c 6000 box_v41_bin.msh >bad/truncated_v41_bin.msh
 awk '/^\$Elements/ {e = 1} e && NF == 9 && $2 == 4 && !done {$9 = 999; done = 1} {print}' \
   box_v22.msh >bad/undefined_node_v22.msh

@@ -79,16 +79,25 @@ void parse_stl(std::string_view text, const std::string& name, MeshData& m);  //
 // Medit .mesh: Vertices, Triangles/Quadrilaterals (facets, refs as markers), Tetrahedra.
 void parse_medit(std::string_view text, const std::string& name, MeshData& m);
 // gmsh .msh 2.2 and 4.1, ascii or binary (docs/formats-gmsh-input.md): nodes become points
-// (numbered in file order; sparse gmsh tags are mapped), triangles and quadrangles facets with
-// their physical group as marker, 4- or 10-node tetrahedra tets with it as their attribute.
-// Other element types and sections are skipped. Binary positions are named by byte offset.
-void parse_msh(std::string_view text, const std::string& name, MeshData& m);
+// (numbered in file order; sparse gmsh tags are mapped), triangles and quadrangles of any
+// order facets of their corners with their physical group as marker, tetrahedra tets with it
+// as their attribute (10-node ones whole or by corners, as `tet10` says; higher orders by
+// their corners). Nodes used only as higher-order nodes of elements read by their corners are
+// dropped. Points and lines are skipped; hexahedra, prisms, pyramids and unknown types are an
+// Error{Input} naming the type and line. Other sections are skipped. Binary positions are
+// named by byte offset.
+enum class MshTet10 {
+  Whole,      // corners_per_tet 10 (tetcheck, Python read: the mesh as gmsh made it)
+  ByCorners,  // 4 corners, mid-edge nodes dropped (tetmesh's input: no loose points for -p)
+};
+void parse_msh(std::string_view text, const std::string& name, MeshData& m,
+               MshTet10 tet10 = MshTet10::Whole);
 
 void read_off(const std::string& path, MeshData& m);
 void read_ply(const std::string& path, MeshData& m);
 void read_stl(const std::string& path, MeshData& m);
 void read_medit(const std::string& path, MeshData& m);
-void read_msh(const std::string& path, MeshData& m);
+void read_msh(const std::string& path, MeshData& m, MshTet10 tet10 = MshTet10::Whole);
 
 void write_medit(const std::string& path, const MeshData& m, const WriteOptions& w);   // -g
 void write_gid(const std::string& path, const MeshData& m, const WriteOptions& w);     // -G .msh

@@ -14,7 +14,9 @@ MeshData read_input(const InputFiles& f, const Options& options) {
     case InputKind::Ply: io::read_ply(f.main_path, m); break;
     case InputKind::Stl: io::read_stl(f.main_path, m); break;
     case InputKind::Medit: io::read_medit(f.main_path, m); break;
-    case InputKind::Gmsh: io::read_msh(f.main_path, m); break;
+    // tetmesh meshes the points and surface, never gmsh's tets: 10-node ones by their corners,
+    // so that their mid-edge nodes do not become loose points inside the volume.
+    case InputKind::Gmsh: io::read_msh(f.main_path, m, io::MshTet10::ByCorners); break;
     case InputKind::Mesh:
       io::read_node(f.main_path, m);
       io::read_ele(f.ele_path, m);

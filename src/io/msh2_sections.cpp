@@ -63,23 +63,25 @@ void read_msh2_nodes(MshCursor& c, MshMesh& mesh) {
 
 void read_msh2_elements(MshCursor& c, MshMesh& mesh) {
   std::uint64_t n = c.text_count("number of elements");
-  std::uint64_t nodes[10];
+  std::uint64_t nodes[kMshMaxKeptNodes];
   if (!c.binary()) {
     for (std::uint64_t i = 0; i < n; ++i) {
       std::uint64_t tag = element_number(c);
       std::size_t at = c.last();
       int type = c.integer("element type");
+      std::size_t type_at = c.last();
+      MshKeep keep = msh_keep(type);
+      if (keep == MshKeep::Refuse)
+        c.fail_at(type_at, "element " + std::to_string(tag) + ": " + msh_type_name(type) + " " +
+                               kMshRefused);
       int ntags = checked_tag_count(c, c.integer("number of tags"));
       Marker marker = read_tags(c, ntags);
       int k = msh_nodes_per_element(type);
-      MshKeep keep = msh_keep(type);
-      if (k == 0) {
-        c.skip_line();  // a type we do not know: ascii has one element per line
-      } else if (keep == MshKeep::Skip) {
+      if (keep == MshKeep::Skip) {
         c.skip_values(static_cast<std::uint64_t>(k), 4, "node tag");
       } else {
         for (int j = 0; j < k; ++j) nodes[j] = node_tag(c);
-        mesh.add_element(keep, tag, nodes, marker.value, marker.physical, at);
+        mesh.add_element(keep, k, tag, nodes, marker.value, marker.physical, at);
       }
     }
     return;
@@ -97,10 +99,8 @@ void read_msh2_elements(MshCursor& c, MshMesh& mesh) {
                         std::to_string(n - done) + " elements left of the declared " +
                         std::to_string(n));
     int k = msh_nodes_per_element(type);
-    if (k == 0)
-      c.fail_at(at, "element type " + std::to_string(type) +
-                        " is unknown, so its size in a binary file is too");
     MshKeep keep = msh_keep(type);
+    if (keep == MshKeep::Refuse) c.fail_at(at, msh_type_name(type) + " " + kMshRefused);
     std::uint64_t ints = 1 + static_cast<std::uint64_t>(ntags) + static_cast<std::uint64_t>(k);
     if (keep == MshKeep::Skip) {
       c.skip_values(ints * static_cast<std::uint64_t>(run), 4, "a skipped element");
@@ -110,7 +110,7 @@ void read_msh2_elements(MshCursor& c, MshMesh& mesh) {
         std::size_t start = c.last();
         Marker marker = read_tags(c, ntags);
         for (int j = 0; j < k; ++j) nodes[j] = node_tag(c);
-        mesh.add_element(keep, tag, nodes, marker.value, marker.physical, start);
+        mesh.add_element(keep, k, tag, nodes, marker.value, marker.physical, start);
       }
     }
     done += static_cast<std::uint64_t>(run);

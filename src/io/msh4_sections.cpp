@@ -105,7 +105,7 @@ void read_msh4_elements(MshCursor& c, MshMesh& mesh, std::vector<MshBlock>& bloc
   c.size("largest element tag");
   const std::size_t sb = static_cast<std::size_t>(c.size_bytes());
   std::uint64_t total = 0;
-  std::uint64_t nodes[10];
+  std::uint64_t nodes[kMshMaxKeptNodes];
   for (std::uint64_t b = 0; b < nblocks; ++b) {
     int dim = c.integer("entity dimension");
     std::size_t at = c.last();
@@ -114,6 +114,11 @@ void read_msh4_elements(MshCursor& c, MshMesh& mesh, std::vector<MshBlock>& bloc
     std::uint64_t n = c.size("number of elements in the block");
     int k = msh_nodes_per_element(type);
     MshKeep keep = msh_keep(type);
+    // A type gmsh added after the ones we know, on a point or a curve, is skipped in ascii
+    // (one element per line); in a binary file nothing tells its size.
+    bool unknown_low_dim = k == 0 && dim >= 0 && dim <= 1;
+    if (keep == MshKeep::Refuse && !unknown_low_dim)
+      c.fail_at(at, msh_type_name(type) + " " + kMshRefused);
     if (k == 0) {
       if (c.binary())
         c.fail_at(at, "element type " + std::to_string(type) +
@@ -136,7 +141,7 @@ void read_msh4_elements(MshCursor& c, MshMesh& mesh, std::vector<MshBlock>& bloc
         std::uint64_t tag = c.size("element tag");
         std::size_t start = c.last();
         for (int j = 0; j < k; ++j) nodes[j] = c.size("node tag");
-        mesh.add_element(keep, tag, nodes, entity, false, start);
+        mesh.add_element(keep, k, tag, nodes, entity, false, start);
       }
       block.end = tets ? mesh.num_tets() : mesh.num_facets();
       blocks.push_back(block);

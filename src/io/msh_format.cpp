@@ -90,10 +90,10 @@ void expect_end(MshCursor& c, std::string_view section) {
 
 }  // namespace
 
-void parse_msh(std::string_view text, const std::string& name, MeshData& m) {
+void parse_msh(std::string_view text, const std::string& name, MeshData& m, MshTet10 tet10) {
   MshCursor c(text, name);
   const MshHeader h = read_header(c);
-  MshMesh mesh(c);
+  MshMesh mesh(c, tet10);
   MshPhysicalTags physical;
   MshNamedValues names;
   std::vector<MshBlock> blocks;
@@ -151,9 +151,9 @@ void parse_msh(std::string_view text, const std::string& name, MeshData& m) {
   mesh.install(m, names);
 }
 
-void read_msh(const std::string& path, MeshData& m) {
+void read_msh(const std::string& path, MeshData& m, MshTet10 tet10) {
   const detail::FileText file(path);
-  parse_msh(file.view(), path, m);
+  parse_msh(file.view(), path, m, tet10);
 }
 
 }  // namespace tetmesh::io

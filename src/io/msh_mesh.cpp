@@ -9,35 +9,12 @@
 namespace tetmesh::io {
 namespace {
 
-const char* kind_name(MshKeep kind) {
-  switch (kind) {
-    case MshKeep::Triangle:
-      return "triangle";
-    case MshKeep::Quadrangle:
-      return "quadrangle";
-    case MshKeep::Tet4:
-      return "tetrahedron";
-    case MshKeep::Tet10:
-      return "10-node tetrahedron";
-    case MshKeep::Skip:
-      break;
-  }
-  return "element";
-}
-
-int corners_of(MshKeep kind) {
-  switch (kind) {
-    case MshKeep::Triangle:
-      return 3;
-    case MshKeep::Quadrangle:
-    case MshKeep::Tet4:
-      return 4;
-    case MshKeep::Tet10:
-      return 10;
-    case MshKeep::Skip:
-      break;
-  }
-  return 0;
+// "triangle", "6-node triangle", "10-node tetrahedron" ...
+std::string kind_name(MshKeep kind, int num_nodes) {
+  const bool facet = kind == MshKeep::Triangle || kind == MshKeep::Quadrangle;
+  const char* shape = kind == MshKeep::Triangle ? "triangle" : facet ? "quadrangle" : "tetrahedron";
+  const int corners = kind == MshKeep::Triangle ? 3 : 4;
+  return num_nodes == corners ? shape : std::to_string(num_nodes) + "-node " + shape;
 }
 
 // gmsh's 10-node tet lists the edge nodes on edges 01 12 02 03 23 13 (checked on gmsh 4.8
@@ -96,6 +73,7 @@ void MshMesh::finish_nodes() {
                   static_cast<std::size_t>(sorted_[i - 1].second));
   }
   std::vector<std::uint64_t>().swap(tags_);
+  node_use_.assign(n, kUnused);
 }
 
 int MshMesh::node_index(std::uint64_t tag, std::uint64_t element_tag, std::size_t offset) const {
@@ -112,15 +90,23 @@ int MshMesh::node_index(std::uint64_t tag, std::uint64_t element_tag, std::size_
   return index;
 }
 
-void MshMesh::add_element(MshKeep kind, std::uint64_t element_tag, const std::uint64_t* nodes,
-                          int marker, bool physical, std::size_t offset) {
-  const int k = corners_of(kind);
-  int index[10];
-  for (int c = 0; c < k; ++c) index[c] = node_index(nodes[c], element_tag, offset);
+void MshMesh::add_element(MshKeep kind, int num_nodes, std::uint64_t element_tag,
+                          const std::uint64_t* nodes, int marker, bool physical,
+                          std::size_t offset) {
+  const bool whole = kind == MshKeep::Tet10 && tet10_ == MshTet10::Whole;
+  const int k = whole ? 10 : kind == MshKeep::Triangle ? 3 : 4;  // the nodes kept
+  int index[kMshMaxKeptNodes];
+  for (int c = 0; c < num_nodes; ++c) index[c] = node_index(nodes[c], element_tag, offset);
   auto fail = [&](const std::string& why) {
-    cursor_.fail_at(offset, "element " + std::to_string(element_tag) + " (" + kind_name(kind) +
-                                ", nodes " + tag_list(nodes, k) + ") " + why);
+    cursor_.fail_at(offset, "element " + std::to_string(element_tag) + " (" +
+                                kind_name(kind, num_nodes) + ", nodes " +
+                                tag_list(nodes, num_nodes) + ") " + why);
   };
+  for (int c = k; c < num_nodes; ++c) {
+    char& use = node_use_[static_cast<std::size_t>(index[c])];
+    if (use == kUnused) use = kHigherOrderOnly;
+  }
+  for (int c = 0; c < k; ++c) node_use_[static_cast<std::size_t>(index[c])] = kKept;
 
   if (kind == MshKeep::Triangle || kind == MshKeep::Quadrangle) {
     // As for the other surface formats: repeated neighbours are dropped ("1 2 3 3" is a
@@ -132,7 +118,7 @@ void MshMesh::add_element(MshKeep kind, std::uint64_t element_tag, const std::ui
     bool enough = polygon.size() >= 3 &&
                   std::any_of(polygon.begin() + 2, polygon.end(),
                               [&](int v) { return v != polygon[0] && v != polygon[1]; });
-    if (!enough) fail("has fewer than 3 distinct nodes");
+    if (!enough) fail("has fewer than 3 distinct corners");
     Facet f;
     f.polygons.push_back(std::move(polygon));
     facets_.push_back(std::move(f));
@@ -141,7 +127,7 @@ void MshMesh::add_element(MshKeep kind, std::uint64_t element_tag, const std::ui
     return;
   }
 
-  if (corners_of(kind) != corners_per_tet_ && corners_per_tet_ != 0)
+  if (k != corners_per_tet_ && corners_per_tet_ != 0)
     fail("is mixed with " + std::to_string(corners_per_tet_) +
          "-node tetrahedra; a mesh holds one kind of tetrahedron");
   corners_per_tet_ = k;
@@ -163,6 +149,24 @@ void MshMesh::set_tet_markers(std::size_t begin, std::size_t end, int marker) {
   std::fill(tet_physical_.begin() + begin, tet_physical_.begin() + end, 1);
 }
 
+void MshMesh::drop_higher_order_nodes() {
+  if (std::find(node_use_.begin(), node_use_.end(), kHigherOrderOnly) == node_use_.end()) return;
+  std::vector<int> new_index(node_use_.size(), -1);
+  int kept = 0;
+  for (std::size_t i = 0; i < node_use_.size(); ++i) {
+    if (node_use_[i] == kHigherOrderOnly) continue;
+    new_index[i] = kept;
+    for (int d = 0; d < 3; ++d)
+      points_[3 * static_cast<std::size_t>(kept) + d] = points_[3 * i + d];
+    ++kept;
+  }
+  points_.resize(3 * static_cast<std::size_t>(kept));
+  for (Facet& f : facets_)
+    for (std::vector<int>& polygon : f.polygons)
+      for (int& v : polygon) v = new_index[static_cast<std::size_t>(v)];
+  for (int& v : tets_) v = new_index[static_cast<std::size_t>(v)];
+}
+
 void MshMesh::install(MeshData& m, const MshNamedValues& names) {
   auto named = [&](int dim, int tag, bool physical, double& value) {
     if (!physical) return;
@@ -174,6 +178,7 @@ void MshMesh::install(MeshData& m, const MshNamedValues& names) {
     named(2, facet_markers_[f], facet_physical_[f], v);
     facet_markers_[f] = static_cast<int>(v);  // "marker" names hold integers only
   }
+  drop_higher_order_nodes();
   m.first_number = 1;
   m.points = std::move(points_);
   m.num_point_attributes = 0;

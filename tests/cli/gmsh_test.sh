@@ -7,8 +7,9 @@ TETCHECK="$(dirname "$TETMESH")/tetcheck"
 G="$SRC/corpora/gmsh"
 [ -x "$TETCHECK" ] || { rc=0; out=""; err=""; fail "tetcheck is not built next to $TETMESH"; }
 
-# -p of gmsh surfaces: triangles (ascii 4.1, binary 2.2) and planar quadrangles.
-for f in sphere_surface_v41 sphere_surface_v22_bin quad_box_v41; do
+# -p of gmsh surfaces: triangles (ascii 4.1, binary 2.2), planar quadrangles, and second-order
+# ones: 6-node triangles (with 10-node tets in order2_v41), read by their corners.
+for f in sphere_surface_v41 sphere_surface_v22_bin quad_box_v41 order2_v41 sphere_order2_v22; do
   cp "$G/$f.msh" "$WORK/"
   run "$TETMESH" -pQCC "$WORK/$f.msh"
   expect_rc 0 "-pQCC $f.msh"
@@ -21,6 +22,30 @@ done
 # The sphere's physical surface 5 is the marker of every boundary face.
 markers=$(awk 'NR > 1 && !/^#/ {print $NF}' "$WORK/sphere_surface_v41.1.face" | sort -u)
 [ "$markers" = 5 ] || { rc=0; fail "sphere .face markers are '$markers', expected 5"; }
+
+# Second order: the midside nodes are not input points. order2_v41's 14 corners (8 of the cube,
+# 6 face centres) are all the mesh has; the sphere's mesh has the first-order sphere's points.
+[ "$(awk 'NR == 1 {print $1}' "$WORK/order2_v41.1.node")" = 14 ] ||
+  { rc=0; fail "-p order2_v41.msh: expected the 14 corner nodes as points"; }
+diff <(sed 1d "$WORK/sphere_order2_v22.1.node" | grep -v '^#' | awk '{print $2, $3, $4}') \
+  <(sed 1d "$WORK/sphere_surface_v41.1.node" | grep -v '^#' | awk '{print $2, $3, $4}') >/dev/null ||
+  { rc=0; fail "-p sphere_order2_v22.msh: not the points of the first-order sphere"; }
+# Without -p, tetmesh too takes the corners: the Delaunay tetrahedralization of 14 points.
+cp "$G/order2_v41.msh" "$WORK/points_order2.msh"
+run "$TETMESH" -Q "$WORK/points_order2.msh"
+expect_rc 0 "tetmesh order2_v41.msh (points)"
+[ "$(awk 'NR == 1 {print $1}' "$WORK/points_order2.1.node")" = 14 ] ||
+  { rc=0; fail "tetmesh order2_v41.msh: expected the 14 corner nodes as points"; }
+
+# Hexahedra cannot be used: refused with the element type and the line of its block, never
+# skipped into a misleading "encloses no volume".
+cp "$G/bad/hex_box_v41.msh" "$WORK/"
+run "$TETMESH" -pQ "$WORK/hex_box_v41.msh"
+expect_rc 3 "-p of a hexahedral .msh"
+expect_err "hex_box_v41.msh:202: element type 5 (8-node hexahedron) is not read" "-p hex_box_v41.msh"
+run "$TETCHECK" "$WORK/hex_box_v41.msh"
+expect_rc 2 "tetcheck of a hexahedral .msh"
+expect_err "element type 5 (8-node hexahedron) is not read" "tetcheck hex_box_v41.msh"
 
 # tetcheck accepts gmsh's tetrahedral meshes; their boundary triangles are checked as faces.
 for f in box_v22 box_v22_bin box_v41 box_v41_bin two_boxes_v41_bin; do

@@ -4,6 +4,7 @@
 // byte) and no declared count is trusted.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cctype>
 #include <chrono>
 #include <cstdio>
@@ -196,7 +197,7 @@ TEST(msh_format, 4_1_without_entities_uses_entity_tags) {
 TEST(msh_format, 2_2_without_tags_gives_marker_0) {
   MeshData m = parsed(
       "$MeshFormat\n2.2 0 8\n$EndMeshFormat\n$Nodes\n3\n1 0 0 0\n2 1 0 0\n3 0 1 0\n$EndNodes\n"
-      "$Elements\n2\n1 2 0 1 2 3\n2 99 3 0 0 0 anything we do not know\n$EndElements\n");
+      "$Elements\n2\n1 2 0 1 2 3\n2 1 0 1 2\n$EndElements\n");
   EXPECT_EQ(m.facet_markers, (std::vector<int>{0}));
   EXPECT_EQ(m.num_tet_attributes, 0);
 }
@@ -382,7 +383,7 @@ TEST(msh_format, element_errors) {
   EXPECT_EQ(parse_error(kHead22 + kNodes22 + "$Elements\n1\n7 4 2 0 1 1 2 3 2\n$EndElements\n"),
             "bad.msh:13: element 7 (tetrahedron, nodes 1 2 3 2) uses node tag 2 twice");
   EXPECT_EQ(parse_error(kHead22 + kNodes22 + "$Elements\n1\n7 2 2 0 1 1 2 1\n$EndElements\n"),
-            "bad.msh:13: element 7 (triangle, nodes 1 2 1) has fewer than 3 distinct nodes");
+            "bad.msh:13: element 7 (triangle, nodes 1 2 1) has fewer than 3 distinct corners");
   EXPECT_NE(parse_error(kHead22 + kNodes22 + "$Elements\n1\n1 2 -1 1 2 3\n$EndElements\n")
                 .find("negative number of tags -1"),
             std::string::npos);
@@ -413,17 +414,155 @@ TEST(msh_format, section_errors) {
 }
 
 TEST(msh_format, unknown_element_types) {
-  // Ascii 4.1: stepped over line by line. Binary: refused, since nothing marks their size.
+  // Ascii 4.1 on a point or curve: stepped over line by line. Binary 4.1: refused, since
+  // nothing marks their size.
   std::string text = msh41(false);
   std::size_t at = text.find("0 1 15 1 ");
   text.replace(at, 8, "0 1 77 1");
   expect_test_mesh(parsed(text));
+  std::string bin41 = msh41(true);
+  std::string point_block = Bytes().i32(0).i32(1).i32(15).str();
+  at = bin41.find(point_block);
+  ASSERT_NE(at, std::string::npos);
+  bin41.replace(at, point_block.size(), Bytes().i32(0).i32(1).i32(77).str());
+  EXPECT_EQ(parse_error(bin41), "bad.msh: byte " + std::to_string(at) +
+                                    ": element type 77 is unknown, so its size in a binary "
+                                    "file is too");
+  // On a surface or volume (4.1), or anywhere in 2.2 (which does not say the dimension), an
+  // unknown type might be what the mesh is made of: refused, not dropped.
+  text = msh41(false);
+  at = text.find("2 2 2 1 ");
+  text.replace(at, 8, "2 2 77 1");
+  EXPECT_EQ(parse_error(text),
+            "bad.msh:38: element type 77 (unknown to tetmesh) is not read: tetmesh reads "
+            "triangles, quadrangles and tetrahedra (of any order) and skips points and lines");
   std::string bin = msh22(true);
   std::size_t run = bin.find("$Elements\n7\n") + 12;
   bin.replace(run, 4, Bytes().i32(77).str());
-  EXPECT_EQ(parse_error(bin),
-            "bad.msh: byte " + std::to_string(run) +
-                ": element type 77 is unknown, so its size in a binary file is too");
+  EXPECT_EQ(parse_error(bin), "bad.msh: byte " + std::to_string(run) +
+                                  ": element type 77 (unknown to tetmesh) is not read: tetmesh "
+                                  "reads triangles, quadrangles and tetrahedra (of any order) "
+                                  "and skips points and lines");
+  EXPECT_EQ(parse_error(kHead22 + kNodes22 + "$Elements\n1\n1 99 0 1 2 3\n$EndElements\n"),
+            "bad.msh:13: element 1: element type 99 (unknown to tetmesh) is not read: tetmesh "
+            "reads triangles, quadrangles and tetrahedra (of any order) and skips points and "
+            "lines");
+}
+
+// --- higher-order elements ---------------------------------------------------------------------
+
+// Six corners of a unit square (z = 0) split in two, and three midside nodes of the first
+// triangle, one of them (tag 7, on the diagonal) shared with the second one.
+const std::string kNodes22Order2 =
+    "$Nodes\n9\n1 0 0 0\n2 1 0 0\n3 1 1 0\n4 0 1 0\n5 0.5 0 0\n6 1 0.5 0\n7 0.5 0.5 0\n"
+    "8 0.5 1 0\n9 0 0.5 0\n$EndNodes\n";
+
+TEST(msh_format, six_node_triangles_are_read_by_their_corners) {
+  // Node 10 is in no element (it stays, as the nodes of a first-order file do); 5 6 7 8 9 are
+  // only midside nodes and are dropped: a PLC of the corners, with no loose points.
+  MeshData m = parsed(kHead22 +
+                      "$Nodes\n10\n1 0 0 0\n2 1 0 0\n3 1 1 0\n4 0 1 0\n5 0.5 0 0\n6 1 0.5 0\n"
+                      "7 0.5 0.5 0\n8 0.5 1 0\n9 0 0.5 0\n10 2 2 2\n$EndNodes\n"
+                      "$Elements\n3\n1 9 2 4 1 1 2 3 5 6 7\n2 9 2 4 1 1 3 4 7 8 9\n"
+                      "3 8 2 4 1 1 2 5\n$EndElements\n");
+  EXPECT_EQ(m.points, (std::vector<double>{0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0, 2, 2, 2}));
+  ASSERT_EQ(m.facets.size(), 2u);
+  EXPECT_EQ(m.facets[0].polygons, (std::vector<std::vector<int>>{{0, 1, 2}}));
+  EXPECT_EQ(m.facets[1].polygons, (std::vector<std::vector<int>>{{0, 2, 3}}));
+  EXPECT_EQ(m.facet_markers, (std::vector<int>{4, 4}));
+  // A node that is a corner of one element and a midside node of another is a corner.
+  m = parsed(kHead22 + kNodes22Order2 +
+             "$Elements\n2\n1 9 0 1 2 3 5 6 7\n2 2 0 1 7 4\n$EndElements\n");
+  EXPECT_EQ(m.num_points(), 7u);  // 1 2 3 4 7, and 8 9 that no element uses
+  EXPECT_EQ(m.facets[1].polygons, (std::vector<std::vector<int>>{{0, 4, 3}}));
+}
+
+TEST(msh_format, second_order_quadrangles_and_higher_order_elements_by_corners) {
+  // 9-node (type 10) and 8-node (type 16) quadrangles, a 10-node triangle (type 21, third
+  // order) and a 20-node tet (type 29): corners only, the other nodes dropped.
+  std::string nodes = "$Nodes\n20\n";
+  for (int i = 1; i <= 20; ++i)
+    nodes += std::to_string(i) + " " + std::to_string(i % 2) + " " + std::to_string(i / 2 % 2) +
+             " " + std::to_string(i) + "\n";
+  nodes += "$EndNodes\n";
+  MeshData m = parsed(kHead22 + nodes +
+                      "$Elements\n4\n1 10 0 1 2 3 4 15 16 17 18 19\n"
+                      "2 16 0 4 3 2 1 15 16 17 18\n3 21 0 5 6 7 11 12 13 14 15 16 17\n"
+                      "4 29 0 1 2 3 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 8\n$EndElements\n");
+  EXPECT_EQ(m.num_points(), 7u);  // nodes 1-7
+  ASSERT_EQ(m.facets.size(), 3u);
+  EXPECT_EQ(m.facets[0].polygons[0], (std::vector<int>{0, 1, 2, 3}));
+  EXPECT_EQ(m.facets[1].polygons[0], (std::vector<int>{3, 2, 1, 0}));
+  EXPECT_EQ(m.facets[2].polygons[0], (std::vector<int>{4, 5, 6}));
+  EXPECT_EQ(m.corners_per_tet, 4);
+  EXPECT_EQ(m.tets, (std::vector<int>{0, 1, 2, 4}));
+}
+
+// What tetmesh's own input takes: 10-node tets by their corners, so that no mid-edge node is
+// left as a loose point inside the volume.
+TEST(msh_format, gmsh_10_node_tets_by_corners_drop_their_mid_edge_nodes) {
+  MeshData whole, corners;
+  io::read_msh(corpus("order2_v41.msh"), whole);
+  io::read_msh(corpus("order2_v41.msh"), corners, io::MshTet10::ByCorners);
+  ASSERT_EQ(whole.corners_per_tet, 10);
+  EXPECT_EQ(corners.corners_per_tet, 4);
+  ASSERT_EQ(corners.num_tets(), whole.num_tets());
+  EXPECT_EQ(corners.tet_attributes, whole.tet_attributes);
+  EXPECT_EQ(corners.facets.size(), whole.facets.size());
+  EXPECT_GT(corners.facets.size(), 0u);  // its 6-node boundary triangles
+  // Every point is a corner of a tet, and the tets are the whole ones' corners.
+  std::vector<bool> used(corners.num_points(), false);
+  for (std::size_t t = 0; t < corners.num_tets(); ++t)
+    for (int c = 0; c < 4; ++c) {
+      const int v = corners.tets[4 * t + c], w = whole.tets[10 * t + c];
+      used[static_cast<std::size_t>(v)] = true;
+      for (int x = 0; x < 3; ++x) EXPECT_EQ(corners.points[3 * v + x], whole.points[3 * w + x]);
+    }
+  EXPECT_EQ(std::count(used.begin(), used.end(), false), 0);
+  EXPECT_LT(corners.num_points(), whole.num_points());
+  // Whole: every node is kept (the mid-edge ones are the tets').
+  for (const tetmesh::Facet& f : whole.facets)
+    for (int v : f.polygons[0]) EXPECT_LT(static_cast<std::size_t>(v), whole.num_points());
+}
+
+// gmsh -2 -order 2 of the sphere: the linear mesh's corners, with midside nodes on the sphere
+// between them. Read by corners it is the first-order surface.
+TEST(msh_format, gmsh_second_order_surface_is_its_first_order_one) {
+  MeshData linear, curved;
+  io::read_msh(corpus("sphere_surface_v41.msh"), linear);
+  io::read_msh(corpus("sphere_order2_v22.msh"), curved);
+  expect_near_points(curved.points, linear.points);
+  ASSERT_EQ(curved.facets.size(), linear.facets.size());
+  for (std::size_t f = 0; f < curved.facets.size(); ++f)
+    EXPECT_EQ(curved.facets[f].polygons, linear.facets[f].polygons) << "facet " << f;
+  EXPECT_EQ(curved.facet_markers, linear.facet_markers);
+}
+
+TEST(msh_format, hexahedra_prisms_and_pyramids_are_refused) {
+  std::string nodes = "$Nodes\n8\n";
+  for (int i = 1; i <= 8; ++i)
+    nodes += std::to_string(i) + " " + std::to_string(i % 2) + " " + std::to_string(i / 2 % 2) +
+             " " + std::to_string(i / 4) + "\n";
+  nodes += "$EndNodes\n";
+  EXPECT_EQ(parse_error(kHead22 + nodes +
+                        "$Elements\n2\n1 2 0 1 2 3\n2 5 2 1 1 1 2 3 4 5 6 7 8\n$EndElements\n"),
+            "bad.msh:18: element 2: element type 5 (8-node hexahedron) is not read: tetmesh "
+            "reads triangles, quadrangles and tetrahedra (of any order) and skips points and "
+            "lines");
+  EXPECT_NE(parse_error(kHead22 + nodes + "$Elements\n1\n1 6 0 1 2 3 4 5 6\n$EndElements\n")
+                .find("bad.msh:17: element 1: element type 6 (6-node prism) is not read"),
+            std::string::npos);
+  EXPECT_NE(parse_error(kHead22 + nodes + "$Elements\n1\n1 7 0 1 2 3 4 5\n$EndElements\n")
+                .find("element type 7 (5-node pyramid) is not read"),
+            std::string::npos);
+  // gmsh's own hexahedral mesh: the error names the block of hexahedra.
+  const std::string hex = corpus("bad/hex_box_v41.msh");
+  std::string e = error_of([&] {
+    MeshData m;
+    io::read_msh(hex, m);
+  });
+  EXPECT_NE(e.find(hex + ":"), std::string::npos) << e;
+  EXPECT_NE(e.find(": element type 5 (8-node hexahedron) is not read"), std::string::npos) << e;
 }
 
 // Every prefix of every encoding is read or refused with an Error, never a crash or hang.
@@ -462,7 +601,7 @@ TEST(msh_format, huge_declared_counts_do_not_allocate) {
                 .find("a block of 1000000000000 elements runs past the end of the file"),
             std::string::npos);
   EXPECT_NE(parse_error(head41 + "$Nodes\n0 0 0 0\n$EndNodes\n$Elements\n1 1 1 1\n"
-                                 "2 1 77 1000000000000\n")
+                                 "1 1 77 1000000000000\n")  // unknown on a curve: skipped
                 .find("runs past the end of the file"),
             std::string::npos);
   EXPECT_NE(parse_error(head41 + "$Entities\n0 0 1 0\n1 0 0 0 1 1 1 1000000000000 5\n")
