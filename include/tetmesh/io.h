@@ -101,6 +101,8 @@ void read_msh(const std::string& path, MeshData& m, MshTet10 tet10 = MshTet10::W
 
 void write_medit(const std::string& path, const MeshData& m, const WriteOptions& w);   // -g
 void write_gid(const std::string& path, const MeshData& m, const WriteOptions& w);     // -G .msh
+// -G .face.msh: the trifaces (and their markers, unless w.markers is off) as Gid triangles.
+void write_gid_faces(const std::string& path, const MeshData& m, const WriteOptions& w);
 void write_off(const std::string& path, const MeshData& m, const WriteOptions& w);     // -O
 
 // --- By file extension (case-insensitive) -----------------------------------------------

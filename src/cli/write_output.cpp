@@ -19,7 +19,10 @@ std::vector<OutputFile> planned_outputs(const InputFiles& f, const Options& o, c
   if (o.edges) files.push_back({b + ".edge", F::Edge});
   if (o.neighbors) files.push_back({b + ".neigh", F::Neigh});
   if (o.medit) files.push_back({b + ".mesh", F::Medit});
-  if (o.gid) files.push_back({b + ".msh", F::Gid});
+  if (o.gid) {  // the manual's two Gid files: the tets and the surface
+    files.push_back({b + ".msh", F::Gid});
+    files.push_back({b + ".face.msh", F::GidFaces});
+  }
   if (o.gmsh) files.push_back({b + ".msh", F::Gmsh});
   if (o.geomview) files.push_back({b + ".off", F::Off});
   if (o.vtk == 1) files.push_back({b + ".vtk", F::Vtk});
@@ -59,6 +62,7 @@ void write_outputs(const std::vector<OutputFile>& outputs, const Options& o, con
       case F::Neigh: io::write_neigh(file.path, out, w); break;
       case F::Medit: io::write_medit(file.path, out, w); break;
       case F::Gid: io::write_gid(file.path, out, w); break;
+      case F::GidFaces: io::write_gid_faces(file.path, out, w); break;
       case F::Gmsh: io::write_gmsh(file.path, out, w); break;
       case F::Off: io::write_off(file.path, out, w); break;
       case F::Vtk: io::write_vtk(file.path, out, w); break;

@@ -13,7 +13,9 @@ namespace tetmesh::cli {
 
 struct OutputFile {
   std::string path;
-  enum class Format { Node, Ele, Face, Edge, Neigh, Medit, Gid, Gmsh, Off, Vtk, Vtu } format;
+  enum class Format {
+    Node, Ele, Face, Edge, Neigh, Medit, Gid, GidFaces, Gmsh, Off, Vtk, Vtu
+  } format;
 };
 
 // The files this run will write, in order (manual 3.2.9 for -N -E -F -I, -e -n -g -G -O; then

@@ -1,4 +1,4 @@
-# -k (.vtk), -kk (.vtu), -G (Gid .msh) and -GG (gmsh .msh) through the CLI: file naming with
+# -k (.vtk), -kk (.vtu), -G (Gid .msh and .face.msh) and -GG (gmsh .msh) through the CLI: file naming with
 # iteration numbers and -I, -N -E -F leave them alone, -o2, the input is never touched.
 # What the files hold is checked by tests/python/test_vtk_gmsh_output.py and tests/unit/io.
 source "$(dirname "$0")/lib.sh" "$@"
@@ -33,8 +33,13 @@ diff <(grep -v tetmesh "$WORK/u.1.msh") <(grep -v tetmesh "$WORK/z/u.1.msh") >/d
 
 run "$TETMESH" -QG "$WORK/u.node"
 head -1 "$WORK/u.1.msh" | grep -qF "mesh dimension 3" || fail "-G stays Gid's format"
+expect_file "$WORK/u.1.face.msh" "-G: the Gid surface file"
+head -1 "$WORK/u.1.face.msh" | grep -qxF "mesh dimension 3 ElemType Triangle Nnode 3" ||
+  fail "-G: .face.msh is a Gid triangle mesh"
+rm -f "$WORK/u.1.msh" "$WORK/u.1.face.msh"
 run "$TETMESH" -QGG "$WORK/u.node"
 head -2 "$WORK/u.1.msh" | tr '\n' ' ' | grep -qxF '$MeshFormat 4.1 0 8 ' || fail "-GG: gmsh 4.1"
+expect_no_file "$WORK/u.1.face.msh" "-GG writes no Gid surface"
 
 rm -f "$WORK"/u.1.*
 run "$TETMESH" -QIkGG "$WORK/u.node"
@@ -61,6 +66,19 @@ run "$TETMESH" -QpAkGG "$WORK/bar2.poly"
 expect_rc 0 "-pAkGG"
 grep -qx "region_attribute 1 [0-9]* double" "$WORK/bar2.1.vtk" || fail "-pAk: region_attribute"
 grep -qxF '3 1 "region -20"' "$WORK/bar2.1.msh" || fail "-pAGG: region -20 is physical volume 1"
+# -G on a PLC: the Gid surface holds the .face file's triangles and markers (Gid numbers
+# from 1; the .face from its first_number), every node listed.
+run "$TETMESH" -QpG "$WORK/bar2.poly"
+expect_rc 0 "-pG"
+gid_faces() { awk '/^End elements/ {e = 0} e {print} /^Elements/ {e = 1}' "$1"; }
+first=$(awk 'NR == 2 {print $1}' "$WORK/bar2.1.face")
+diff <(gid_faces "$WORK/bar2.1.face.msh" | awk '{print $1, $2, $3, $4, $5}') \
+  <(awk -v d=$((1 - first)) 'NR > 1 && !/^#/ {print $1 + d, $2 + d, $3 + d, $4 + d, $5}' \
+    "$WORK/bar2.1.face") >/dev/null || fail "-pG: .face.msh elements are the .face triangles"
+[ "$(gid_faces "$WORK/bar2.1.face.msh" | wc -l)" -gt 0 ] || fail "-pG: no Gid triangles"
+nodes=$(awk 'NR == 1 {print $1}' "$WORK/bar2.1.node")
+[ "$(awk '/^Coordinates/ {c = 1; next} /^End coordinates/ {c = 0} c' "$WORK/bar2.1.face.msh" |
+  wc -l)" -eq "$nodes" ] || fail "-pG: .face.msh lists every node"
 run "$TETMESH" -QpBk "$WORK/bar2.poly"
 grep -qF point_marker "$WORK/bar2.1.vtk" && fail "-B: no point_marker"
 grep -qF region_attribute "$WORK/bar2.1.vtk" && fail "no -A: no region_attribute"
