@@ -118,9 +118,15 @@ MeshData mesh_from_dict(const py::dict& d) {
     py::array a = as_array(d["point_attributes"], "point_attributes", -1, "fiu");
     m.point_attributes = doubles(a, "point_attributes", -1, &m.num_point_attributes);
     if (!m.point_attributes.empty() && static_cast<std::size_t>(a.shape(0)) != n)
-      throw py::value_error("point_attributes: expected one row per point");
+      throw py::value_error("point_attributes: expected one row per point (" + std::to_string(n) +
+                            "), got " + std::to_string(a.shape(0)));
   }
-  if (has(d, "point_markers")) m.point_markers = ints(d["point_markers"], "point_markers", 0);
+  if (has(d, "point_markers")) {
+    m.point_markers = ints(d["point_markers"], "point_markers", 0);
+    if (!m.point_markers.empty() && m.point_markers.size() != n)
+      throw py::value_error("point_markers: expected one per point (" + std::to_string(n) +
+                            "), got " + std::to_string(m.point_markers.size()));
+  }
   if (has(d, "tets")) {
     m.tets = ints(d["tets"], "tets", -1, &m.corners_per_tet);
     if (m.tets.empty()) m.corners_per_tet = 4;
@@ -168,11 +174,19 @@ MeshData mesh_from_dict(const py::dict& d) {
                             "), got " + std::to_string(m.facet_markers.size()));
   }
   if (has(d, "facet_holes")) {
-    py::sequence holes = d["facet_holes"].cast<py::sequence>();
+    py::object obj = d["facet_holes"];
+    if (!py::isinstance<py::sequence>(obj) || py::isinstance<py::str>(obj))
+      throw py::type_error("facet_holes: expected a list with one entry per facet");
+    py::sequence holes = py::reinterpret_borrow<py::sequence>(obj);
     if (holes.size() != m.facets.size())
-      throw py::value_error("facet_holes: expected one entry (an (h,3) array) per facet");
-    for (std::size_t f = 0; f < holes.size(); ++f)
-      if (!holes[f].is_none()) m.facets[f].holes = doubles(holes[f], "facet_holes", 3);
+      throw py::value_error("facet_holes: expected one entry (None or an (h,3) array) per facet (" +
+                            std::to_string(m.facets.size()) + "), got " +
+                            std::to_string(holes.size()));
+    for (std::size_t f = 0; f < holes.size(); ++f) {
+      if (holes[f].is_none()) continue;
+      const std::string name = "facet_holes[" + std::to_string(f) + "]";
+      m.facets[f].holes = doubles(holes[f], name.c_str(), 3);
+    }
   }
   return m;
 }

@@ -23,7 +23,7 @@ def _facet_fields(facets, markers):
 
 
 def tetrahedralize(points, facets=None, *, switches="", holes=None, regions=None, markers=None,
-                   progress=None):
+                   facet_holes=None, point_markers=None, point_attributes=None, progress=None):
     """Tetrahedralizes points (Delaunay) or a PLC, as `tetmesh -<switches>` would.
 
     points   (n,3) coordinates.
@@ -33,6 +33,12 @@ def tetrahedralize(points, facets=None, *, switches="", holes=None, regions=None
     switches TetGen switch string, e.g. "pq1.414a0.1", "pA", "nfe" (leading '-' optional).
     holes    (h,3) hole points; regions (r,5) x,y,z,attribute,max_volume or (r,4).
     markers  one boundary marker per facet (they become face_markers).
+    facet_holes  one entry per facet: None, or an (h,3) array of points in the facet's plane
+             whose enclosed polygon region is cut out of it (.poly facet holes).
+    point_markers  (n,) one integer per point, kept in the output's point_markers (0: let
+             the run mark it, 1 on the boundary).
+    point_attributes  (n,a) (or (n,) for one) values per point, kept in the output (Steiner
+             points get interpolated ones).
     progress None, or progress(phase, fraction) called during the run (phases "plc" for
              PLCs, "delaunay", then for PLCs "segments", "facets", "regions", then "output";
              fraction in [0, 1]); returning False
@@ -42,7 +48,14 @@ def tetrahedralize(points, facets=None, *, switches="", holes=None, regions=None
     'usage', 'input', 'infeasible', ...), ValueError/TypeError for malformed arrays.
     The GIL is released while meshing, so threads can mesh in parallel.
     """
-    fields = {"points": points, "holes": holes, "regions": regions}
+    if facet_holes is not None and facets is None:
+        raise ValueError("facet_holes: give facets too (one entry per facet)")
+    if point_attributes is not None:
+        point_attributes = np.asarray(point_attributes)
+        if point_attributes.ndim == 1:  # one attribute per point
+            point_attributes = point_attributes.reshape(-1, 1)
+    fields = {"points": points, "holes": holes, "regions": regions, "facet_holes": facet_holes,
+              "point_markers": point_markers, "point_attributes": point_attributes}
     fields.update(_facet_fields(facets, markers))
     switches = str(switches)
     if facets is not None and "p" not in switches:
