@@ -1,6 +1,11 @@
 #include "cli/verify_output.h"
 
 #ifdef TETMESH_HAVE_VERIFY
+#include <string>
+#include <vector>
+
+#include "plc/nearly_planar.h"
+#include "plc/plc.h"
 #include "tetverify/verify_mesh.h"
 #endif
 
@@ -31,9 +36,30 @@ bool verify_output(const Options& o, const MeshData& in, const MeshData& out, st
     req.size_bounds = o.varying_volume || !in.facet_constraints.empty() ||
                       !in.segment_constraints.empty();
   }
-  const auto results = tetverify::verify_mesh(out, &in, req);
-  report << "Verifying the mesh with exact arithmetic (CGAL):\n"
-         << tetverify::to_text(results, o.zero_index ? 0 : out.first_number);
+  // A facet planar only within -T is meshed as the triangles build_plc cut it into; the mesh
+  // conforms to those exactly, so they are what is checked (tetcheck --plc --tolerance checks
+  // against the input facets instead).
+  const MeshData* plc_input = &in;
+  MeshData cut_input;
+  std::vector<int> cut;
+  if (o.plc) {
+    const plc::Plc plc = plc::build_plc(in, o);
+    cut = plc::cut_facets(plc);
+    if (!cut.empty()) {
+      cut_input = plc::with_cut_facets(in, plc);
+      plc_input = &cut_input;
+    }
+  }
+  const auto results = tetverify::verify_mesh(out, plc_input, req);
+  report << "Verifying the mesh with exact arithmetic (CGAL):\n";
+  if (!cut.empty()) {
+    std::string list;
+    for (int f : cut) list += " " + std::to_string(f + in.first_number);
+    report << "(planar only within -T, checked as the triangles they were cut into: facets" << list
+           << "; their other triangles are facets " << in.facets.size() + in.first_number
+           << " on)\n";
+  }
+  report << tetverify::to_text(results, o.zero_index ? 0 : out.first_number);
   return tetverify::all_passed(results);
 }
 

@@ -113,8 +113,37 @@ void replace_by_triangles(const Plc& plc, const PlcFacet& facet, const MergedPoi
     piece.input_facet = facet.input_facet;
     piece.plane = t;
     piece.drop_axis = projection_axis(plc.point(t[0]), plc.point(t[1]), plc.point(t[2]));
+    piece.cut = true;
     out.push_back(std::move(piece));
   }
+}
+
+std::vector<int> cut_facets(const Plc& plc) {
+  std::vector<int> facets;
+  for (const PlcFacet& f : plc.facets)
+    if (f.cut && (facets.empty() || facets.back() != f.input_facet)) facets.push_back(f.input_facet);
+  return facets;
+}
+
+MeshData with_cut_facets(const MeshData& in, const Plc& plc) {
+  MeshData out = in;
+  std::vector<char> placed(in.facets.size(), 0);
+  for (const PlcFacet& f : plc.facets) {
+    if (!f.cut) continue;
+    Facet triangle;
+    triangle.polygons.emplace_back();
+    for (int v : f.polygons[0])
+      triangle.polygons[0].push_back(plc.input_of_vertex[static_cast<std::size_t>(v)]);
+    const std::size_t slot = static_cast<std::size_t>(f.input_facet);
+    if (!placed[slot]) {
+      placed[slot] = 1;
+      out.facets[slot] = std::move(triangle);
+      continue;
+    }
+    out.facets.push_back(std::move(triangle));
+    if (!in.facet_markers.empty()) out.facet_markers.push_back(in.facet_markers[slot]);
+  }
+  return out;
 }
 
 }  // namespace tetmesh::plc

@@ -15,6 +15,7 @@
 
 #include "plc/merge_points.h"
 #include "plc/plc.h"
+#include "tetmesh/mesh_data.h"
 
 namespace tetmesh::plc {
 
@@ -26,5 +27,14 @@ namespace tetmesh::plc {
 // outside the triangles (in a hole or outside every polygon).
 void replace_by_triangles(const Plc& plc, const PlcFacet& facet, const MergedPoints& merged,
                           const std::string& why, std::vector<PlcFacet>& out);
+
+// The input facets (0-based) that `plc` has cut into triangles, in order.
+std::vector<int> cut_facets(const Plc& plc);
+
+// `in` with every facet that build_plc cut replaced by its triangles (as input point numbers,
+// each with the facet's marker): the constraints the mesh conforms to exactly, which tetmesh
+// -C verifies against. Facet f keeps its place with its first triangle; the others are
+// appended (with markers when `in` has them).
+MeshData with_cut_facets(const MeshData& in, const Plc& plc);
 
 }  // namespace tetmesh::plc

@@ -39,6 +39,7 @@ struct PlcFacet {
   // dropping a coordinate is exact, so 2D orientation on projected points is exact.
   std::array<int, 3> plane{};
   int drop_axis = 2;
+  bool cut = false;  // a triangle of an input facet planar only within -T (nearly_planar.h)
 };
 
 struct Segment {

@@ -5,6 +5,7 @@
 #include <limits>
 #include <string>
 
+#include "plc/nearly_planar.h"
 #include "plc/plc.h"
 #include "tetmesh/error.h"
 
@@ -420,6 +421,32 @@ TEST(BuildPlc, NearlyPlanarFacetHoleTakingEverythingIsRefused) {
   EXPECT_EQ(why_not_cut(refusal(m)),
             "its edge 1-2 is outside its polygons or in a hole, so no triangle has it; make it "
             "exactly planar");
+}
+
+TEST(BuildPlc, CutFacetsReplaceTheInputFacetForVerification) {
+  // Facet 1 (the nearly planar square with a point) and an exactly planar triangle, facet 2.
+  MeshData m = nearly_planar_square({3, 3, 0, 0, 0, 5}, {{4}});
+  m.facets.push_back(Facet{{{0, 1, 5}}, {}});
+  m.facet_markers = {7, 8};
+  EXPECT_TRUE(cut_facets(build(cube())).empty());
+  const Plc plc = build(m);
+  EXPECT_EQ(cut_facets(plc), std::vector<int>{0});
+  const MeshData cut = with_cut_facets(m, plc);
+  const std::size_t triangles = plc.facets.size() - 1;
+  ASSERT_GE(triangles, 4u);  // the point splits the square into at least four
+  ASSERT_EQ(cut.facets.size(), 1 + triangles);
+  ASSERT_EQ(cut.facet_markers.size(), cut.facets.size());
+  EXPECT_EQ(cut.facets[1].polygons, m.facets[1].polygons);  // facet 2 unchanged, in place
+  EXPECT_EQ(cut.facet_markers[1], 8);
+  bool uses_point = false;
+  for (std::size_t f = 0; f < cut.facets.size(); ++f) {
+    if (f == 1) continue;
+    ASSERT_EQ(cut.facets[f].polygons.size(), 1u);
+    EXPECT_EQ(cut.facets[f].polygons[0].size(), 3u);
+    EXPECT_EQ(cut.facet_markers[f], 7);
+    for (int v : cut.facets[f].polygons[0]) uses_point = uses_point || v == 4;
+  }
+  EXPECT_TRUE(uses_point);
 }
 
 TEST(BuildPlc, VertexInsideAnotherFacetsEdgeSplitsIt) {
