@@ -25,6 +25,7 @@ CdtMesh::CdtMesh(std::vector<double> points, report::Progress* progress)
   mesh_->rebind_points(points_.data(), num_input_);
   vertex_tet_.assign(num_input_, -1);
   touched_.assign(num_input_, 0);
+  vertex_stamp_.assign(num_input_, 0);
   for (std::size_t t = 0; t < mesh_->num_slots(); ++t) {
     const TetId id = static_cast<TetId>(t);
     if (mesh_->is_dead(id)) continue;
@@ -50,6 +51,14 @@ std::uint32_t CdtMesh::next_stamp() const {
   return stamp_now_;
 }
 
+std::uint32_t CdtMesh::next_vertex_stamp() {
+  if (++vertex_stamp_now_ == 0) {
+    std::fill(vertex_stamp_.begin(), vertex_stamp_.end(), 0);
+    vertex_stamp_now_ = 1;
+  }
+  return vertex_stamp_now_;
+}
+
 VertexId CdtMesh::add_point(const double xyz[3], PointKind kind, int owner) {
   if (num_points() >= static_cast<std::size_t>(INT32_MAX / 2))
     throw Error(ErrorKind::Infeasible, "the mesh needs more points than 32-bit ids allow");
@@ -58,6 +67,7 @@ VertexId CdtMesh::add_point(const double xyz[3], PointKind kind, int owner) {
   owner_.push_back(owner);
   vertex_tet_.push_back(-1);
   touched_.push_back(0);
+  vertex_stamp_.push_back(0);
   mesh_->rebind_points(points_.data(), num_points());
   return static_cast<VertexId>(num_points() - 1);
 }
@@ -68,6 +78,7 @@ void CdtMesh::drop_last_point() {
   owner_.pop_back();
   vertex_tet_.pop_back();
   touched_.pop_back();
+  vertex_stamp_.pop_back();
   mesh_->rebind_points(points_.data(), num_points());
 }
 

@@ -135,6 +135,30 @@ class CdtMesh {
   std::vector<std::int64_t> touched_;
   void touch_corners(TetId t);
   std::uint32_t next_stamp() const;
+  // Visit stamps per vertex (insert_vertex's lost-vertex check).
+  std::vector<std::uint32_t> vertex_stamp_;
+  std::uint32_t vertex_stamp_now_ = 0;
+  std::uint32_t next_vertex_stamp();
+
+  // insert_vertex's working lists, kept between calls so that an insertion allocates nothing.
+  struct BoundaryFace {
+    TetId tet;  // cavity tet
+    int face;   // its face on the cavity boundary
+  };
+  struct NewTet {
+    VertexId corners[4];
+    FaceHandle outside;
+    int face;
+    int mark;
+  };
+  struct InsertScratch {
+    std::vector<TetId> cavity, regrown, ids;
+    std::vector<BoundaryFace> boundary;
+    std::vector<std::uint64_t> edges;
+    std::vector<NewTet> fresh;
+    std::vector<std::pair<std::uint64_t, FaceHandle>> waiting;
+  };
+  InsertScratch scratch_;
 };
 
 template <class Visit>

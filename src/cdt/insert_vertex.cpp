@@ -13,7 +13,6 @@
 // vertex may disappear. A tet whose boundary face fails is dropped from the cavity and the
 // cavity re-grown without it; this ends because the cavity only shrinks.
 #include <algorithm>
-#include <unordered_map>
 
 #include "cdt/cdt_mesh.h"
 #include "delaunay/locate.h"
@@ -26,11 +25,6 @@ using delaunay::face_handle;
 using delaunay::kFaceCorners;
 using delaunay::kGhost;
 using delaunay::tet_of;
-
-struct BoundaryFace {
-  TetId tet;  // cavity tet
-  int face;   // its face on the cavity boundary
-};
 
 }  // namespace
 
@@ -51,7 +45,8 @@ InsertStatus CdtMesh::insert_vertex(VertexId v, TetId hint) {
 
   // Conflict region reachable without crossing marked faces.
   const std::uint32_t in = next_stamp(), out = next_stamp();
-  std::vector<TetId> cavity{t0};
+  std::vector<TetId>& cavity = scratch_.cavity;
+  cavity.assign(1, t0);
   stamp_[static_cast<std::size_t>(t0)] = in;
   for (std::size_t i = 0; i < cavity.size(); ++i) {
     const TetId t = cavity[i];
@@ -71,8 +66,8 @@ InsertStatus CdtMesh::insert_vertex(VertexId v, TetId hint) {
   }
 
   // Shrink until star-shaped. `member` stamps the current cavity; dropped tets get `dropped`.
-  std::vector<BoundaryFace> boundary;
-  std::unordered_map<std::uint64_t, int> edge_uses;
+  std::vector<BoundaryFace>& boundary = scratch_.boundary;
+  std::vector<std::uint64_t>& edges = scratch_.edges;
   bool shrunk = false;
   for (;;) {
     const std::uint32_t member = next_stamp();
@@ -96,18 +91,21 @@ InsertStatus CdtMesh::insert_vertex(VertexId v, TetId hint) {
       if (bad >= 0) break;
     }
     if (bad < 0) {
-      // Every boundary edge must bound exactly two boundary faces.
-      edge_uses.clear();
+      // Every boundary edge must bound exactly two boundary faces: sorted, the edge keys come
+      // in runs of exactly two.
+      edges.clear();
       for (const BoundaryFace& bf : boundary) {
         const VertexId* c = m.vertices(bf.tet);
         for (int k = 0; k < 3; ++k) {
           const VertexId x = c[kFaceCorners[bf.face][k]];
           const VertexId y = c[kFaceCorners[bf.face][(k + 1) % 3]];
-          ++edge_uses[edge_key(x, y)];
+          edges.push_back(edge_key(x, y));
         }
       }
-      bool ball = true;
-      for (const auto& e : edge_uses) ball = ball && e.second == 2;
+      std::sort(edges.begin(), edges.end());
+      bool ball = edges.size() % 2 == 0;
+      for (std::size_t i = 0; ball && i < edges.size(); i += 2)
+        ball = edges[i] == edges[i + 1] && (i + 2 == edges.size() || edges[i + 2] != edges[i]);
       if (ball) break;
       // Not a ball: drop the most recently added tet that is not t0 and retry.
       bad = cavity.size() > 1 ? cavity.back() : t0;
@@ -118,7 +116,8 @@ InsertStatus CdtMesh::insert_vertex(VertexId v, TetId hint) {
     const std::uint32_t keep = next_stamp();
     for (TetId t : cavity)
       if (t != bad) stamp_[static_cast<std::size_t>(t)] = keep;
-    std::vector<TetId> regrown{t0};
+    std::vector<TetId>& regrown = scratch_.regrown;
+    regrown.assign(1, t0);
     const std::uint32_t seen = next_stamp();
     stamp_[static_cast<std::size_t>(t0)] = seen;
     for (std::size_t i = 0; i < regrown.size(); ++i) {
@@ -136,25 +135,29 @@ InsertStatus CdtMesh::insert_vertex(VertexId v, TetId hint) {
 
   // No vertex of the cavity may be lost: each must be a corner of some boundary face.
   {
-    std::vector<VertexId> corners;
-    for (const BoundaryFace& bf : boundary)
-      for (int k = 0; k < 3; ++k) corners.push_back(m.vertices(bf.tet)[kFaceCorners[bf.face][k]]);
-    std::sort(corners.begin(), corners.end());
-    for (TetId t : cavity)
-      for (int c = 0; c < 4; ++c)
-        if (!std::binary_search(corners.begin(), corners.end(), m.vertices(t)[c]))
+    const std::uint32_t kept = next_vertex_stamp();
+    bool ghost_kept = false;
+    for (const BoundaryFace& bf : boundary) {
+      for (int k = 0; k < 3; ++k) {
+        const VertexId w = m.vertices(bf.tet)[kFaceCorners[bf.face][k]];
+        if (w < 0)
+          ghost_kept = true;
+        else
+          vertex_stamp_[static_cast<std::size_t>(w)] = kept;
+      }
+    }
+    for (TetId t : cavity) {
+      for (int c = 0; c < 4; ++c) {
+        const VertexId w = m.vertices(t)[c];
+        if (w < 0 ? !ghost_kept : vertex_stamp_[static_cast<std::size_t>(w)] != kept)
           return InsertStatus::LosesVertex;
+      }
+    }
   }
 
   // Record what the new tets need, then replace the cavity.
-  struct NewTet {
-    VertexId corners[4];
-    FaceHandle outside;
-    int face;
-    int mark;
-  };
-  std::vector<NewTet> fresh;
-  fresh.reserve(boundary.size());
+  std::vector<NewTet>& fresh = scratch_.fresh;
+  fresh.clear();
   for (const BoundaryFace& bf : boundary) {
     NewTet nt;
     std::copy(m.vertices(bf.tet), m.vertices(bf.tet) + 4, nt.corners);
@@ -167,8 +170,8 @@ InsertStatus CdtMesh::insert_vertex(VertexId v, TetId hint) {
   }
   // New slots first (new_tet may throw when tet handles would overflow): until the cavity is
   // killed below, a failure leaves the mesh as it was.
-  std::vector<TetId> ids;
-  ids.reserve(fresh.size());
+  std::vector<TetId>& ids = scratch_.ids;
+  ids.clear();
   try {
     for (std::size_t i = 0; i < fresh.size(); ++i) ids.push_back(m.new_tet());
   } catch (...) {
@@ -180,8 +183,9 @@ InsertStatus CdtMesh::insert_vertex(VertexId v, TetId hint) {
   touched_[static_cast<std::size_t>(v)] = epoch_;
   for (TetId t : cavity) m.kill_tet(t);
   grow_marks();
-  std::unordered_map<std::uint64_t, FaceHandle> waiting;
-  waiting.reserve(2 * fresh.size());
+  // The faces of new tets that hold v, by the edge they share with v: two faces per key.
+  std::vector<std::pair<std::uint64_t, FaceHandle>>& waiting = scratch_.waiting;
+  waiting.clear();
   for (std::size_t i = 0; i < fresh.size(); ++i) {
     const TetId t = ids[i];
     const NewTet& nt = fresh[i];
@@ -198,17 +202,17 @@ InsertStatus CdtMesh::insert_vertex(VertexId v, TetId hint) {
       int ne = 0;
       for (int c = 0; c < 4; ++c)
         if (c != k && c != nt.face) e[ne++] = nt.corners[c];
-      const std::uint64_t key = edge_key(e[0], e[1]);
-      auto it = waiting.find(key);
-      if (it == waiting.end()) {
-        waiting.emplace(key, h);
-      } else {
-        m.link(h, it->second);
-        waiting.erase(it);
-      }
+      waiting.emplace_back(edge_key(e[0], e[1]), h);
     }
   }
-  if (!waiting.empty())
+  std::sort(waiting.begin(), waiting.end());
+  bool closed = waiting.size() % 2 == 0;
+  for (std::size_t i = 0; closed && i < waiting.size(); i += 2) {
+    closed = waiting[i].first == waiting[i + 1].first &&
+             (i + 2 == waiting.size() || waiting[i + 2].first != waiting[i].first);
+    if (closed) m.link(waiting[i + 1].second, waiting[i].second);
+  }
+  if (!closed)
     throw Error(ErrorKind::Internal, "CDT insertion: the new tets around vertex " +
                                          std::to_string(v) + " do not close up");
   for (std::size_t i = 0; i < fresh.size(); ++i) {

@@ -1,6 +1,6 @@
 // CdtMesh::replace_tets: the one primitive behind every flip.
 #include <algorithm>
-#include <map>
+#include <utility>
 
 #include "cdt/cdt_mesh.h"
 #include "tetmesh/error.h"
@@ -22,17 +22,28 @@ Triple face_key(const VertexId* corners, int f) {
 std::vector<TetId> CdtMesh::replace_tets(const std::vector<TetId>& old,
                                          const std::vector<std::array<VertexId, 4>>& fresh) {
   delaunay::TetMesh& m = *mesh_;
+  // A flip touches a handful of tets: faces are matched by linear search in short lists.
   struct Outer {
+    Triple key;
     FaceHandle outside;
     int mark;
   };
-  std::map<Triple, Outer> outer;
+  std::vector<Outer> outer;
+  outer.reserve(4 * old.size());
+  auto find_key = [](auto& list, const Triple& key) {
+    return std::find_if(list.begin(), list.end(), [&](const auto& e) { return e.key == key; });
+  };
   for (TetId t : old) {
     for (int f = 0; f < 4; ++f) {
       const FaceHandle h = delaunay::face_handle(t, f);
       const TetId n = delaunay::tet_of(m.neighbor(h));
       if (std::find(old.begin(), old.end(), n) != old.end()) continue;
-      outer[face_key(m.vertices(t), f)] = {m.neighbor(h), mark_[static_cast<std::size_t>(h)]};
+      const Outer o{face_key(m.vertices(t), f), m.neighbor(h), mark_[static_cast<std::size_t>(h)]};
+      auto it = find_key(outer, o.key);
+      if (it == outer.end())
+        outer.push_back(o);
+      else
+        *it = o;
     }
   }
   ++epoch_;
@@ -41,26 +52,31 @@ std::vector<TetId> CdtMesh::replace_tets(const std::vector<TetId>& old,
   std::vector<TetId> ids(fresh.size());
   for (auto& id : ids) id = m.new_tet();
   grow_marks();
-  std::map<Triple, FaceHandle> inner;
+  struct Inner {
+    Triple key;
+    FaceHandle face;
+  };
+  std::vector<Inner> inner;
+  inner.reserve(4 * fresh.size());
   for (std::size_t i = 0; i < fresh.size(); ++i) {
     VertexId* c = m.vertices(ids[i]);
     std::copy(fresh[i].begin(), fresh[i].end(), c);
     for (int f = 0; f < 4; ++f) {
       const FaceHandle h = delaunay::face_handle(ids[i], f);
       const Triple key = face_key(c, f);
-      auto o = outer.find(key);
+      auto o = find_key(outer, key);
       if (o != outer.end()) {
-        m.link(h, o->second.outside);
-        mark_[static_cast<std::size_t>(h)] = o->second.mark;
+        m.link(h, o->outside);
+        mark_[static_cast<std::size_t>(h)] = o->mark;
         outer.erase(o);
         continue;
       }
       mark_[static_cast<std::size_t>(h)] = kNoSubface;
-      auto in = inner.find(key);
+      auto in = find_key(inner, key);
       if (in == inner.end()) {
-        inner.emplace(key, h);
+        inner.push_back({key, h});
       } else {
-        m.link(h, in->second);
+        m.link(h, in->face);
         inner.erase(in);
       }
     }
