@@ -3,15 +3,22 @@
 #include <cmath>
 
 #include "predicates/error_bounds.h"
+#include "predicates/exact_differences.h"
 #include "predicates/exact_evaluation.h"
 #include "predicates/exact_predicates.h"
 #include "predicates/predicates.h"
 
 namespace tetmesh::predicates {
 
-double incircle_exact(const double* a, const double* b, const double* c, const double* d) {
+double incircle_exact_general(const double* a, const double* b, const double* c, const double* d) {
   const double* points[4] = {a, b, c, d};
   return evaluate_exact<4, 2>(points, 4, [](const auto& p) { return incircle_determinant(p); });
+}
+
+double incircle_exact(const double* a, const double* b, const double* c, const double* d) {
+  double value;
+  if (incircle_exact_differences(a, b, c, d, value)) return value;
+  return incircle_exact_general(a, b, c, d);
 }
 
 double incircle(const double* a, const double* b, const double* c, const double* d) {

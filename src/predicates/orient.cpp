@@ -3,15 +3,22 @@
 #include <cmath>
 
 #include "predicates/error_bounds.h"
+#include "predicates/exact_differences.h"
 #include "predicates/exact_evaluation.h"
 #include "predicates/exact_predicates.h"
 #include "predicates/predicates.h"
 
 namespace tetmesh::predicates {
 
-double orient2d_exact(const double* a, const double* b, const double* c) {
+double orient2d_exact_general(const double* a, const double* b, const double* c) {
   const double* points[3] = {a, b, c};
   return evaluate_exact<3, 2>(points, 2, [](const auto& p) { return orient2d_determinant(p); });
+}
+
+double orient2d_exact(const double* a, const double* b, const double* c) {
+  double value;
+  if (orient2d_exact_differences(a, b, c, value)) return value;
+  return orient2d_exact_general(a, b, c);
 }
 
 double orient2d(const double* a, const double* b, const double* c) {
@@ -32,9 +39,15 @@ double orient2d(const double* a, const double* b, const double* c) {
   return orient2d_exact(a, b, c);
 }
 
-double orient3d_exact(const double* a, const double* b, const double* c, const double* d) {
+double orient3d_exact_general(const double* a, const double* b, const double* c, const double* d) {
   const double* points[4] = {a, b, c, d};
   return evaluate_exact<4, 3>(points, 3, [](const auto& p) { return orient3d_determinant(p); });
+}
+
+double orient3d_exact(const double* a, const double* b, const double* c, const double* d) {
+  double value;
+  if (orient3d_exact_differences(a, b, c, d, value)) return value;
+  return orient3d_exact_general(a, b, c, d);
 }
 
 double orient3d(const double* a, const double* b, const double* c, const double* d) {
