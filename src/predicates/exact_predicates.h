@@ -12,9 +12,11 @@ double insphere_exact(const double* a, const double* b, const double* c, const d
                       const double* e);
 
 // The general exact evaluation alone (any finite input). The exact stages above first try the
-// shorter path of exact_differences.h, which returns the same double; tests compare the two.
+// stack-buffer path of exact_unscaled.h, which returns the same double; tests compare the two.
 double orient2d_exact_general(const double* a, const double* b, const double* c);
 double orient3d_exact_general(const double* a, const double* b, const double* c, const double* d);
 double incircle_exact_general(const double* a, const double* b, const double* c, const double* d);
+double insphere_exact_general(const double* a, const double* b, const double* c, const double* d,
+                              const double* e);
 
 }  // namespace tetmesh::predicates

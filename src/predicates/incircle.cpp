@@ -3,7 +3,7 @@
 #include <cmath>
 
 #include "predicates/error_bounds.h"
-#include "predicates/exact_differences.h"
+#include "predicates/exact_unscaled.h"
 #include "predicates/exact_evaluation.h"
 #include "predicates/exact_predicates.h"
 #include "predicates/predicates.h"
@@ -17,7 +17,7 @@ double incircle_exact_general(const double* a, const double* b, const double* c,
 
 double incircle_exact(const double* a, const double* b, const double* c, const double* d) {
   double value;
-  if (incircle_exact_differences(a, b, c, d, value)) return value;
+  if (incircle_exact_unscaled(a, b, c, d, value)) return value;
   return incircle_exact_general(a, b, c, d);
 }
 

@@ -3,16 +3,24 @@
 #include <cmath>
 
 #include "predicates/error_bounds.h"
+#include "predicates/exact_unscaled.h"
 #include "predicates/exact_evaluation.h"
 #include "predicates/exact_predicates.h"
 #include "predicates/predicates.h"
 
 namespace tetmesh::predicates {
 
-double insphere_exact(const double* a, const double* b, const double* c, const double* d,
-                      const double* e) {
+double insphere_exact_general(const double* a, const double* b, const double* c, const double* d,
+                              const double* e) {
   const double* points[5] = {a, b, c, d, e};
   return evaluate_exact<5, 3>(points, 5, [](const auto& p) { return insphere_determinant(p); });
+}
+
+double insphere_exact(const double* a, const double* b, const double* c, const double* d,
+                      const double* e) {
+  double value;
+  if (insphere_exact_unscaled(a, b, c, d, e, value)) return value;
+  return insphere_exact_general(a, b, c, d, e);
 }
 
 double insphere(const double* a, const double* b, const double* c, const double* d,
