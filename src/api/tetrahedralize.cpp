@@ -23,7 +23,6 @@ void refuse_unimplemented(const Options& o) {
   if (o.fixed_volume || o.varying_volume) not_implemented("-a (volume constraints)");
   if (o.region_attributes > 0 && !o.plc) not_implemented("-A without -p (region attributes)");
   if (o.insert_points && !o.plc) not_implemented("-i without -p (inserting additional points)");
-  if (o.no_boundary_split > 0) not_implemented("-Y (no boundary Steiner points)");
   // -M keeps coplanar facets apart (plc/merge_coplanar.h); -S caps recovery's Steiner points.
 }
 

@@ -82,6 +82,12 @@ void CdtMesh::drop_last_point() {
   mesh_->rebind_points(points_.data(), num_points());
 }
 
+void CdtMesh::forget_vertex(VertexId v) {
+  kind_[static_cast<std::size_t>(v)] = PointKind::Removed;
+  owner_[static_cast<std::size_t>(v)] = -1;
+  vertex_tet_[static_cast<std::size_t>(v)] = -1;
+}
+
 void CdtMesh::touch_corners(TetId t) {
   for (int c = 0; c < 4; ++c) {
     const VertexId w = mesh_->vertices(t)[c];

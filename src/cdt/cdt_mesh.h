@@ -32,7 +32,8 @@ using delaunay::FaceHandle;
 using delaunay::TetId;
 using delaunay::VertexId;
 
-enum class PointKind : std::uint8_t { Input, OnSegment, OnFacet, InVolume };
+// Removed: a boundary Steiner point that -Y took out again (in no tet; never output).
+enum class PointKind : std::uint8_t { Input, OnSegment, OnFacet, InVolume, Removed };
 
 constexpr int kNoSubface = -1;
 
@@ -70,6 +71,8 @@ class CdtMesh {
   VertexId add_point(const double xyz[3], PointKind kind, int owner);
   // Forgets the last point added when its insertion failed.
   void drop_last_point();
+  // Marks Steiner point v Removed once no tet has it as a corner (replace_tets took its star).
+  void forget_vertex(VertexId v);
 
   // Bowyer-Watson insertion of vertex v that never crosses a marked face (the constrained
   // cavity: tets whose circumsphere holds v, reached from the tet containing v through

@@ -12,6 +12,7 @@
 #include "cdt/insert_extra_points.h"
 #include "cdt/recovery.h"
 #include "cdt/restore_delaunay.h"
+#include "cdt/suppress_steiner.h"
 #include "io/c_number.h"
 #include "output/plc_output.h"
 #include "plc/facet_triangles.h"
@@ -112,6 +113,28 @@ std::string offset_text(double offset, const plc::Plc& plc) {
          " ulp of " + io::c_number(largest, 'g', 3) + ")";
 }
 
+// -Y: eight far corners around the PLC, so that no PLC face is on the convex hull and every
+// Steiner point -Y takes out again has tets on both sides (suppress_steiner.h). They lie
+// outside the domain, so no output tet uses them.
+void enclose_in_box(CdtMesh& mesh) {
+  double lo[3], hi[3];
+  for (int k = 0; k < 3; ++k) lo[k] = hi[k] = mesh.point(0)[k];
+  for (std::size_t v = 0; v < mesh.num_points(); ++v)
+    for (int k = 0; k < 3; ++k) {
+      lo[k] = std::min(lo[k], mesh.point(static_cast<VertexId>(v))[k]);
+      hi[k] = std::max(hi[k], mesh.point(static_cast<VertexId>(v))[k]);
+    }
+  double size = 0;
+  for (int k = 0; k < 3; ++k) size = std::max(size, hi[k] - lo[k]);
+  for (int corner = 0; corner < 8; ++corner) {
+    double xyz[3];
+    for (int k = 0; k < 3; ++k) xyz[k] = (corner >> k & 1) ? hi[k] + 1000 * size : lo[k] - 1000 * size;
+    const VertexId v = mesh.add_point(xyz, PointKind::InVolume, -1);
+    if (mesh.insert_vertex(v) != InsertStatus::Inserted)
+      throw Error(ErrorKind::Internal, "-Y: a corner of the enclosing box could not be inserted");
+  }
+}
+
 }  // namespace
 
 MeshData mesh_plc(const Options& options, const MeshData& in, const LogSink& log,
@@ -131,12 +154,24 @@ MeshData mesh_plc(const Options& options, const MeshData& in, const LogSink& log
   Clock::time_point phase = Clock::now();
   progress.begin("delaunay", plc.num_vertices());
   CdtMesh mesh(plc.points, &progress);
+  if (options.no_boundary_split > 0) enclose_in_box(mesh);
   const double t_delaunay = seconds_since(phase);
 
   if (talk) log("Recovering segments and facets...");
   phase = Clock::now();
   Recovery recovery(plc, mesh, options.max_steiner, &progress);
   recovery.run();
+  SuppressStats suppressed;
+  FlipStats suppress_flips;
+  if (options.no_boundary_split > 0) {
+    if (talk) log("Removing Steiner points from the boundary (-Y)...");
+    const Domain conforming = carve_domain(mesh, plc, recovery.subfaces(), 0);
+    suppressed = suppress_boundary_steiner(mesh, plc, recovery, conforming,
+                                           options.no_boundary_split);
+    // The interior points that replaced them sit close to the facets: flip towards Delaunay.
+    if (suppressed.from_segments + suppressed.from_facets > 0)
+      suppress_flips = restore_delaunay(mesh, recovery.segment_chains());
+  }
   const double t_recovery = seconds_since(phase);
 
   if (talk) log("Removing exterior tetrahedra and holes, assigning regions...");
@@ -187,7 +222,14 @@ MeshData mesh_plc(const Options& options, const MeshData& in, const LogSink& log
     log("  Mesh faces on facets: " + std::to_string(out.num_trifaces()));
     log("  Steiner points on segments: " + std::to_string(s.steiner_on_segments));
     log("  Steiner points on facets: " + std::to_string(s.steiner_on_facets));
-    log("  Steiner points in the volume: " + std::to_string(s.steiner_in_volume));
+    log("  Steiner points in the volume: " +
+        std::to_string(s.steiner_in_volume + suppressed.volume_points));
+    if (options.no_boundary_split > 0)
+      log("  Removed from the boundary (-Y): " + std::to_string(suppressed.from_segments) +
+          " on segments, " + std::to_string(suppressed.from_facets) + " on facets; " +
+          std::to_string(suppressed.volume_points) + " volume points added instead, " +
+          std::to_string(suppress_flips.flips23 + suppress_flips.flips32) + " flips after, " +
+          std::to_string(suppress_flips.stuck) + " faces left unflippable");
     if (options.insert_points)
       log("  Added points (-i): " + std::to_string(extra.inserted) + " inserted, " +
           std::to_string(extra.outside) + " outside the domain, " +

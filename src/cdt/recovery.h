@@ -25,6 +25,7 @@
 //  on are the start of a constrained mode, not used yet.)
 #pragma once
 
+#include <array>
 #include <cstddef>
 #include <vector>
 
@@ -63,6 +64,16 @@ class Recovery {
   // The vertex chain of each PLC segment, from its a to its b.
   const std::vector<std::vector<VertexId>>& segment_chains() const { return chains_; }
   const RecoveryStats& stats() const { return stats_; }
+  // The PLC segments that bound each facet or lie inside it.
+  const std::vector<std::vector<int>>& facet_segments() const { return facet_segments_; }
+
+  // Edits after run(), for -Y (suppress_steiner.h), which takes Steiner points out again.
+  // Retires the subfaces `old` of `facet` and adds `fresh` (returning their ids); the caller
+  // marks the new faces in the mesh.
+  std::vector<int> replace_subfaces(int facet, const std::vector<int>& old,
+                                    const std::vector<std::array<VertexId, 3>>& fresh);
+  // Takes vertex v out of segment's chain (its two subsegments become one).
+  void remove_from_chain(int segment, VertexId v);
 
  private:
   // segment_recovery.cpp

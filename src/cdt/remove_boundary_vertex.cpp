@@ -1,0 +1,571 @@
+#include "cdt/remove_boundary_vertex.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <map>
+#include <set>
+#include <vector>
+
+#include "plc/projection.h"
+#include "tetmesh/error.h"
+
+namespace tetmesh::cdt {
+namespace {
+
+using delaunay::face_handle;
+using delaunay::face_of;
+using delaunay::kFaceCorners;
+using delaunay::kGhost;
+using delaunay::tet_of;
+using Tri = std::array<VertexId, 3>;
+using Tet = std::array<VertexId, 4>;
+
+// The subfaces of one facet side around p, their outline without p, and that outline
+// re-triangulated, oriented to face sector[0] (reversed, they face sector[1]).
+struct Fan {
+  int facet = -1;
+  std::vector<int> subfaces;
+  std::vector<VertexId> outline;
+  std::vector<Tri> triangles;
+  int sector[2] = {-1, -1};
+};
+
+Tri reversed(const Tri& t) { return {t[1], t[0], t[2]}; }
+
+bool has_corner(const Tri& t, VertexId v) { return t[0] == v || t[1] == v || t[2] == v; }
+
+// Shape of a tet in doubles (descriptive only): 6V / (sum of squared edges)^(3/2).
+double shape(const CdtMesh& mesh, const Tet& t) {
+  const double* q[4];
+  for (int k = 0; k < 4; ++k) q[k] = mesh.point(t[static_cast<std::size_t>(k)]);
+  double u[3], v[3], w[3];
+  for (int k = 0; k < 3; ++k) {
+    u[k] = q[1][k] - q[0][k];
+    v[k] = q[2][k] - q[0][k];
+    w[k] = q[3][k] - q[0][k];
+  }
+  const double six_v = u[0] * (v[1] * w[2] - v[2] * w[1]) - u[1] * (v[0] * w[2] - v[2] * w[0]) +
+                       u[2] * (v[0] * w[1] - v[1] * w[0]);
+  double edges = 0;
+  for (int i = 0; i < 4; ++i)
+    for (int j = i + 1; j < 4; ++j)
+      for (int k = 0; k < 3; ++k) edges += (q[i][k] - q[j][k]) * (q[i][k] - q[j][k]);
+  return std::fabs(six_v) / std::pow(edges, 1.5);
+}
+
+// Triangles covering the simple polygon `outline` (projected by dropping `axis`), taking at
+// each step the valid ear of best shape. Exact orient2d decides what is an ear, except that
+// three points of one segment count as collinear; empty when no ear is found.
+// True when a, b and c all lie on one PLC segment (its endpoints or its Steiner points): they
+// are collinear by construction, though rounding may have moved a Steiner point off the line.
+bool on_one_segment(const CdtMesh& mesh, const plc::Plc& plc, VertexId a, VertexId b, VertexId c) {
+  int segment = -1;
+  for (VertexId v : {a, b, c})
+    if (mesh.kind(v) == PointKind::OnSegment) segment = mesh.owner(v);
+  if (segment < 0) return false;
+  const plc::Segment& s = plc.segments[static_cast<std::size_t>(segment)];
+  for (VertexId v : {a, b, c}) {
+    const bool on = mesh.kind(v) == PointKind::OnSegment ? mesh.owner(v) == segment
+                                                         : (v == s.a || v == s.b);
+    if (!on) return false;
+  }
+  return true;
+}
+
+std::vector<Tri> best_ear_triangulation(const CdtMesh& mesh, const plc::Plc& plc,
+                                        const std::vector<VertexId>& outline, int axis) {
+  std::vector<VertexId> ring = outline;
+  auto orient = [&](VertexId a, VertexId b, VertexId c) {
+    if (on_one_segment(mesh, plc, a, b, c)) return 0.0;
+    return plc::orient2d_dropped(mesh.point(a), mesh.point(b), mesh.point(c), axis);
+  };
+  std::size_t low = 0;
+  for (std::size_t i = 1; i < ring.size(); ++i)
+    if (plc::drop_axis(mesh.point(ring[i]), axis) < plc::drop_axis(mesh.point(ring[low]), axis))
+      low = i;
+  const std::size_t n0 = ring.size();
+  const double turn = orient(ring[(low + n0 - 1) % n0], ring[low], ring[(low + 1) % n0]);
+  if (turn == 0) return {};
+  const double ccw = turn > 0 ? 1 : -1;
+  auto triangle_shape = [&](VertexId a, VertexId b, VertexId c) {
+    const double* p[3] = {mesh.point(a), mesh.point(b), mesh.point(c)};
+    double u[3], v[3], edges = 0;
+    for (int k = 0; k < 3; ++k) {
+      u[k] = p[1][k] - p[0][k];
+      v[k] = p[2][k] - p[0][k];
+    }
+    const double n[3] = {u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2],
+                         u[0] * v[1] - u[1] * v[0]};
+    for (int i = 0; i < 3; ++i)
+      for (int k = 0; k < 3; ++k) edges += (p[i][k] - p[(i + 1) % 3][k]) * (p[i][k] - p[(i + 1) % 3][k]);
+    return std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]) / edges;
+  };
+  std::vector<Tri> triangles;
+  while (ring.size() > 3) {
+    const std::size_t n = ring.size();
+    std::size_t best = n;
+    double best_shape = -1;
+    for (std::size_t k = 0; k < n; ++k) {
+      const VertexId a = ring[(k + n - 1) % n], b = ring[k], c = ring[(k + 1) % n];
+      if (orient(a, b, c) * ccw <= 0) continue;
+      bool empty = true;
+      for (std::size_t m = 0; m < n && empty; ++m) {
+        const VertexId d = ring[m];
+        if (d == a || d == b || d == c) continue;
+        empty = !(orient(a, b, d) * ccw >= 0 && orient(b, c, d) * ccw >= 0 &&
+                  orient(c, a, d) * ccw >= 0);
+      }
+      if (!empty) continue;
+      // Never leave a flat remainder (its corners all on one line): no ear would end it.
+      bool flat_rest = true;
+      for (std::size_t m = 0; m + 2 < n && flat_rest; ++m) {
+        const std::size_t i0 = (k + 1 + m) % n, i1 = (k + 2 + m) % n, i2 = (k + 3 + m) % n;
+        if (i0 == k || i1 == k || i2 == k) continue;
+        flat_rest = orient(ring[i0], ring[i1], ring[i2]) == 0;
+      }
+      if (flat_rest) continue;
+      const double s = triangle_shape(a, b, c);
+      if (s > best_shape) {
+        best_shape = s;
+        best = k;
+      }
+    }
+    if (best == n) return {};
+    triangles.push_back({ring[(best + n - 1) % n], ring[best], ring[(best + 1) % n]});
+    ring.erase(ring.begin() + static_cast<std::ptrdiff_t>(best));
+  }
+  if (orient(ring[0], ring[1], ring[2]) * ccw <= 0) return {};
+  triangles.push_back({ring[0], ring[1], ring[2]});
+  return triangles;
+}
+
+class Remover {
+ public:
+  Remover(CdtMesh& mesh, const plc::Plc& plc, Recovery& recovery, VertexId p)
+      : mesh_(mesh), plc_(plc), recovery_(recovery), p_(p) {}
+
+  VertexRemoval run() {
+    VertexRemoval r;
+    mesh_.for_each_tet_around(p_, [&](TetId t) { star_.push_back(t); });
+    if (!find_fans(r.why) || !find_sectors(r.why) || !triangulate_fans(r.why)) return r;
+    std::vector<Tet> fresh;
+    std::vector<std::array<double, 3>> new_points;
+    for (int s = 0; s < num_sectors_; ++s)
+      if (!fill_sector(s, fresh, new_points, r.why)) return r;
+    commit(fresh, new_points);
+    r.removed = true;
+    r.volume_points = new_points.size();
+    return r;
+  }
+
+ private:
+  std::string facet_name(int facet) const {
+    return std::to_string(plc_.facets[static_cast<std::size_t>(facet)].input_facet + plc_.first_number);
+  }
+  int corner_of_p(TetId t) const {
+    const VertexId* c = mesh_.tets().vertices(t);
+    for (int k = 0; k < 4; ++k)
+      if (c[k] == p_) return k;
+    throw Error(ErrorKind::Internal, "-Y: a tet of the star does not have the point");
+  }
+  Tri face(TetId t, int f) const {
+    const VertexId* c = mesh_.tets().vertices(t);
+    return {c[kFaceCorners[f][0]], c[kFaceCorners[f][1]], c[kFaceCorners[f][2]]};
+  }
+  double orient(const Tri& f, VertexId apex) const {
+    return delaunay::positive_orient(mesh_.point(f[0]), mesh_.point(f[1]), mesh_.point(f[2]),
+                                     mesh_.point(apex));
+  }
+  double orient(const Tri& f, const double* apex) const {
+    return delaunay::positive_orient(mesh_.point(f[0]), mesh_.point(f[1]), mesh_.point(f[2]),
+                                     apex);
+  }
+
+  // The marked faces around p, grouped into fans with their outlines.
+  bool find_fans(std::string& why) {
+    std::map<int, std::pair<TetId, int>> seen;  // subface -> one (tet, face) holding it
+    for (TetId t : star_) {
+      const VertexId* c = mesh_.tets().vertices(t);
+      for (int f = 0; f < 4; ++f) {
+        if (c[f] == p_) continue;
+        const int mark = mesh_.face_mark(face_handle(t, f));
+        if (mark != kNoSubface) seen.emplace(mark, std::make_pair(t, f));
+      }
+    }
+    occurrence_ = seen;
+    std::map<int, std::vector<int>> by_facet;
+    for (const auto& s : seen)
+      by_facet[recovery_.subfaces()[static_cast<std::size_t>(s.first)].facet].push_back(s.first);
+    if (by_facet.empty()) {
+      why = "no facet passes through it";
+      return false;
+    }
+    VertexId a = -1, b = -1;
+    if (mesh_.kind(p_) == PointKind::OnSegment) {
+      const auto& chain = recovery_.segment_chains()[static_cast<std::size_t>(mesh_.owner(p_))];
+      auto it = std::find(chain.begin(), chain.end(), p_);
+      if (it == chain.end() || it == chain.begin() || it + 1 == chain.end()) {
+        why = "it is not inside its segment's chain";
+        return false;
+      }
+      a = *(it - 1);
+      b = *(it + 1);
+    }
+    for (auto& entry : by_facet) {
+      // Other corners of each subface, and the subfaces at each outline vertex.
+      std::map<VertexId, std::vector<int>> at;
+      std::map<int, std::pair<VertexId, VertexId>> ends;
+      for (int id : entry.second) {
+        const Subface& sf = recovery_.subfaces()[static_cast<std::size_t>(id)];
+        VertexId o[2];
+        int n = 0;
+        for (VertexId v : sf.v)
+          if (v != p_ && n < 2) o[n++] = v;
+        if (n != 2) {
+          why = "a subface around it is degenerate";
+          return false;
+        }
+        ends[id] = {o[0], o[1]};
+        at[o[0]].push_back(id);
+        at[o[1]].push_back(id);
+      }
+      std::set<int> used;
+      auto next_from = [&](VertexId v) {
+        for (int id : at[v])
+          if (!used.count(id)) return id;
+        return -1;
+      };
+      auto walk = [&](VertexId start, VertexId stop, std::vector<VertexId>& outline) {
+        VertexId cur = start;
+        outline.push_back(start);
+        for (;;) {
+          const int id = next_from(cur);
+          if (id < 0) return false;
+          used.insert(id);
+          const auto e = ends[id];
+          cur = e.first == cur ? e.second : e.first;
+          if (cur == stop) return true;
+          outline.push_back(cur);
+        }
+      };
+      for (;;) {
+        Fan fan;
+        fan.facet = entry.first;
+        if (a >= 0) {
+          if (next_from(a) < 0) break;
+          if (!walk(a, b, fan.outline)) {
+            why = "the subfaces around it do not run from one subsegment to the other";
+            return false;
+          }
+          fan.outline.push_back(b);
+        } else {
+          int first = -1;
+          for (int id : entry.second)
+            if (!used.count(id)) first = id;
+          if (first < 0) break;
+          used.insert(first);
+          const auto e = ends[first];
+          fan.outline.push_back(e.first);
+          if (!walk(e.second, e.first, fan.outline)) {
+            why = "the subfaces around it do not close around it";
+            return false;
+          }
+        }
+        for (int id : entry.second)
+          if (used.count(id) && !std::count(taken_.begin(), taken_.end(), id)) {
+            fan.subfaces.push_back(id);
+            taken_.push_back(id);
+          }
+        fans_.push_back(fan);
+      }
+      if (used.size() != entry.second.size()) {
+        why = "the subfaces around it are not fans";
+        return false;
+      }
+    }
+    return true;
+  }
+
+  // Parts of the star between fans: tets joined across unmarked faces through p.
+  bool find_sectors(std::string& why) {
+    std::map<TetId, int> sector;
+    for (TetId start : star_) {
+      if (sector.count(start)) continue;
+      const int s = num_sectors_++;
+      std::vector<TetId> todo{start};
+      sector[start] = s;
+      while (!todo.empty()) {
+        const TetId t = todo.back();
+        todo.pop_back();
+        const VertexId* c = mesh_.tets().vertices(t);
+        for (int f = 0; f < 4; ++f) {
+          if (c[f] == p_ || mesh_.face_mark(face_handle(t, f)) != kNoSubface) continue;
+          const TetId n = tet_of(mesh_.tets().neighbor(t, f));
+          if (sector.emplace(n, s).second) todo.push_back(n);
+        }
+      }
+    }
+    sector_of_ = sector;
+    for (Fan& fan : fans_) {
+      const auto& o = occurrence_.at(fan.subfaces.front());
+      fan.sector[0] = sector.at(o.first);
+      fan.sector[1] = sector.at(tet_of(mesh_.tets().neighbor(o.first, o.second)));
+      if (fan.sector[0] == fan.sector[1]) {
+        why = "facet " + facet_name(fan.facet) + " ends at it (the same part of the volume "
+              "lies on both sides)";
+        return false;
+      }
+    }
+    return true;
+  }
+
+  bool triangulate_fans(std::string& why) {
+    for (Fan& fan : fans_) {
+      const auto& plane = plc_.facets[static_cast<std::size_t>(fan.facet)].plane;
+      const int axis = plc::projection_axis(plc_.point(plane[0]), plc_.point(plane[1]),
+                                            plc_.point(plane[2]));
+      fan.triangles = axis < 0 ? std::vector<Tri>{} : best_ear_triangulation(mesh_, plc_, fan.outline, axis);
+      if (fan.triangles.empty()) {
+        why = "its outline in facet " + facet_name(fan.facet) + " is not simple in the plane";
+        return false;
+      }
+      // Orient them as the fan's subfaces seen from sector[0], comparing projected turns.
+      double reference = 0;
+      for (int id : fan.subfaces) {
+        const auto& o = occurrence_.at(id);
+        Tri t = face(o.first, o.second);
+        if (sector_of_.at(o.first) != fan.sector[0]) t = reversed(t);
+        reference = plc::orient2d_dropped(mesh_.point(t[0]), mesh_.point(t[1]), mesh_.point(t[2]), axis);
+        if (reference != 0) break;
+      }
+      if (reference == 0) {
+        why = "its subfaces are flat in the projection";
+        return false;
+      }
+      for (Tri& t : fan.triangles) {
+        const double s = plc::orient2d_dropped(mesh_.point(t[0]), mesh_.point(t[1]), mesh_.point(t[2]), axis);
+        if ((s > 0) != (reference > 0)) t = reversed(t);
+      }
+    }
+    return true;
+  }
+
+  // The sector's boundary without p, each face oriented towards the sector's inside.
+  std::vector<Tri> sector_boundary(int s, std::vector<TetId>& tets) const {
+    std::vector<Tri> faces;
+    for (TetId t : star_) {
+      if (sector_of_.at(t) != s) continue;
+      tets.push_back(t);
+      faces.push_back(face(t, corner_of_p(t)));
+    }
+    for (const Fan& fan : fans_)
+      for (int side = 0; side < 2; ++side)
+        if (fan.sector[side] == s)
+          for (const Tri& t : fan.triangles) faces.push_back(side == 0 ? t : reversed(t));
+    return faces;
+  }
+
+  bool fill_sector(int s, std::vector<Tet>& fresh, std::vector<std::array<double, 3>>& new_points,
+                   std::string& why) {
+    std::vector<TetId> tets;
+    const std::vector<Tri> faces = sector_boundary(s, tets);
+    bool ghost = false;
+    for (const Tri& f : faces)
+      if (has_corner(f, kGhost)) ghost = true;
+    if (ghost) return fill_outside_hull(faces, tets, fresh, why);
+
+    std::vector<VertexId> corners;
+    for (const Tri& f : faces)
+      for (VertexId v : f) corners.push_back(v);
+    std::sort(corners.begin(), corners.end());
+    corners.erase(std::unique(corners.begin(), corners.end()), corners.end());
+
+    // A cone from one of its own corners, the best shaped.
+    std::vector<Tet> best;
+    double best_shape = -1;
+    for (VertexId v : corners) {
+      std::vector<Tet> cone;
+      double worst = 1e300;
+      bool ok = true;
+      for (const Tri& f : faces) {
+        if (has_corner(f, v)) continue;
+        if (orient(f, v) <= 0) {
+          ok = false;
+          break;
+        }
+        cone.push_back({f[0], f[1], f[2], v});
+        worst = std::min(worst, shape(mesh_, cone.back()));
+      }
+      if (ok && worst > best_shape) {
+        best_shape = worst;
+        best = cone;
+      }
+    }
+    if (!best.empty()) {
+      fresh.insert(fresh.end(), best.begin(), best.end());
+      return true;
+    }
+
+    // A new point: p moved into the sector along the fans' inward normals.
+    double dir[3] = {0, 0, 0};
+    for (const Fan& fan : fans_)
+      for (int side = 0; side < 2; ++side) {
+        if (fan.sector[side] != s) continue;
+        for (const Tri& t0 : fan.triangles) {
+          const Tri t = side == 0 ? t0 : reversed(t0);
+          double n[3];
+          normal(t, n);
+          const double len = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+          if (len > 0)
+            for (int k = 0; k < 3; ++k) dir[k] += n[k] / len;
+        }
+      }
+    const double dlen = std::sqrt(dir[0] * dir[0] + dir[1] * dir[1] + dir[2] * dir[2]);
+    // Steps from half the distance to p's nearest neighbour in the sector down to a tiny
+    // fraction of it (a sliver tet may put a face of the sector almost through p).
+    double nearest = 1e300;
+    const double* pp = mesh_.point(p_);
+    for (VertexId v : corners) {
+      const double* w = mesh_.point(v);
+      nearest = std::min(nearest, std::sqrt((w[0] - pp[0]) * (w[0] - pp[0]) + (w[1] - pp[1]) * (w[1] - pp[1]) +
+                                            (w[2] - pp[2]) * (w[2] - pp[2])));
+    }
+    std::vector<std::array<double, 3>> candidates;
+    if (dlen > 0 && nearest < 1e300) {
+      for (double step = 0.5; step > 1e-12; step *= 0.5)
+        candidates.push_back({pp[0] + step * nearest * dir[0] / dlen,
+                              pp[1] + step * nearest * dir[1] / dlen,
+                              pp[2] + step * nearest * dir[2] / dlen});
+    }
+    // The sector's corner centroid, often better shaped when it is valid.
+    std::array<double, 3> centroid{0, 0, 0};
+    for (VertexId v : corners)
+      for (int k = 0; k < 3; ++k) centroid[static_cast<std::size_t>(k)] += mesh_.point(v)[k] / corners.size();
+    candidates.insert(candidates.begin(), centroid);
+    for (const auto& q : candidates) {
+      bool ok = true;
+      for (const Tri& f : faces)
+        if (orient(f, q.data()) <= 0) {
+          ok = false;
+          break;
+        }
+      if (!ok) continue;
+      const VertexId id = static_cast<VertexId>(mesh_.num_points() + new_points.size());
+      new_points.push_back(q);
+      for (const Tri& f : faces) fresh.push_back({f[0], f[1], f[2], id});
+      return true;
+    }
+    if (std::getenv("TETMESH_DEBUG_Y")) {
+      std::fprintf(stderr, "sector %d: %zu faces, %zu tets, dir %g %g %g near %g fans %zu\n", s, faces.size(), tets.size(), dir[0], dir[1], dir[2], nearest, fans_.size());
+      for (const auto& q : candidates) {
+        int bad_link = 0, bad_fan = 0;
+        for (std::size_t i = 0; i < faces.size(); ++i)
+          if (orient(faces[i], q.data()) <= 0) ++(i < tets.size() ? bad_link : bad_fan);
+        std::fprintf(stderr, "  cand: bad link %d bad fan %d\n", bad_link, bad_fan);
+        break;
+      }
+      int bl = 0, bf = 0;
+      for (std::size_t i = 0; i < faces.size(); ++i)
+        if (orient(faces[i], candidates.back().data()) <= 0) ++(i < tets.size() ? bl : bf);
+      std::fprintf(stderr, "  last: bad link %d bad fan %d\n", bl, bf);
+      for (std::size_t i = tets.size(); i < faces.size(); ++i) {
+        double n[3]; normal(faces[i], n);
+        std::fprintf(stderr, "  fanface %zu: (%d %d %d) at p %g, at last %g, n.d %g, kinds %d %d %d\n", i, faces[i][0], faces[i][1], faces[i][2], orient(faces[i], pp), orient(faces[i], candidates.back().data()), n[0]*dir[0]+n[1]*dir[1]+n[2]*dir[2], (int)mesh_.kind(faces[i][0]), (int)mesh_.kind(faces[i][1]), (int)mesh_.kind(faces[i][2]));
+      }
+      for (VertexId v : corners) std::fprintf(stderr, "  v %d: %.17g %.17g %.17g\n", v, mesh_.point(v)[0], mesh_.point(v)[1], mesh_.point(v)[2]);
+      std::fprintf(stderr, "  p %d: %.17g %.17g %.17g\n", p_, pp[0], pp[1], pp[2]);
+      for (const Fan& fan : fans_) { std::fprintf(stderr, "  outline:"); for (VertexId v : fan.outline) std::fprintf(stderr, " %d", v); std::fprintf(stderr, "\n"); }
+      for (const Fan& fan : fans_) std::fprintf(stderr, "  fan facet %d outline %zu tris %zu sectors %d %d\n", fan.facet, fan.outline.size(), fan.triangles.size(), fan.sector[0], fan.sector[1]);
+    }
+    why = "no point inside one part of its star sees that part's whole boundary";
+    return false;
+  }
+
+  // A sector outside the convex hull: its real faces become hull faces (cones from the ghost
+  // vertex) when the hull stays locally convex at each of them.
+  bool fill_outside_hull(const std::vector<Tri>& faces, const std::vector<TetId>& tets,
+                         std::vector<Tet>& fresh, std::string& why) {
+    std::vector<VertexId> near;
+    for (const Tri& f : faces)
+      for (VertexId v : f)
+        if (v != kGhost) near.push_back(v);
+    for (TetId t : tets) {
+      const int ip = corner_of_p(t);
+      if (!has_corner(face(t, ip), kGhost)) continue;
+      const delaunay::FaceHandle across = mesh_.tets().neighbor(t, ip);
+      const VertexId w = mesh_.tets().vertices(tet_of(across))[face_of(across)];
+      if (w != kGhost) near.push_back(w);
+    }
+    std::sort(near.begin(), near.end());
+    near.erase(std::unique(near.begin(), near.end()), near.end());
+    std::vector<Tet> cone;
+    for (const Tri& f : faces) {
+      if (has_corner(f, kGhost)) continue;
+      for (VertexId w : near)
+        if (!has_corner(f, w) && orient(f, w) > 0) {
+          if (std::getenv("TETMESH_DEBUG_Y")) {
+            int ghosts = 0;
+            for (TetId t : tets) ghosts += mesh_.tets().is_ghost(t);
+            std::fprintf(stderr, "hull: %zu tets (%d ghost), %zu faces, w=%d kind %d p kind %d\n", tets.size(), ghosts, faces.size(), w, (int)mesh_.kind(w), (int)mesh_.kind(p_));
+          }
+          why = "the convex hull would not stay convex without it";
+          return false;
+        }
+      cone.push_back({f[0], f[1], f[2], kGhost});
+    }
+    fresh.insert(fresh.end(), cone.begin(), cone.end());
+    return true;
+  }
+
+  void normal(const Tri& t, double* n) const {
+    const double *a = mesh_.point(t[0]), *b = mesh_.point(t[1]), *c = mesh_.point(t[2]);
+    double u[3], v[3];
+    for (int k = 0; k < 3; ++k) {
+      u[k] = b[k] - a[k];
+      v[k] = c[k] - a[k];
+    }
+    n[0] = u[1] * v[2] - u[2] * v[1];
+    n[1] = u[2] * v[0] - u[0] * v[2];
+    n[2] = u[0] * v[1] - u[1] * v[0];
+  }
+
+  void commit(const std::vector<Tet>& fresh, const std::vector<std::array<double, 3>>& new_points) {
+    for (const auto& q : new_points) mesh_.add_point(q.data(), PointKind::InVolume, -1);
+    mesh_.replace_tets(star_, fresh);
+    for (const Fan& fan : fans_) {
+      const std::vector<int> ids = recovery_.replace_subfaces(fan.facet, fan.subfaces, fan.triangles);
+      for (std::size_t k = 0; k < ids.size(); ++k) {
+        const Tri& t = fan.triangles[k];
+        const delaunay::FaceHandle h = mesh_.find_face(t[0], t[1], t[2]);
+        if (h == delaunay::kNoFace)
+          throw Error(ErrorKind::Internal, "-Y: a re-triangulated subface is not a mesh face");
+        mesh_.set_face_mark(h, ids[k]);
+      }
+    }
+    if (mesh_.kind(p_) == PointKind::OnSegment) recovery_.remove_from_chain(mesh_.owner(p_), p_);
+    mesh_.forget_vertex(p_);
+  }
+
+  CdtMesh& mesh_;
+  const plc::Plc& plc_;
+  Recovery& recovery_;
+  const VertexId p_;
+  std::vector<TetId> star_;
+  std::map<int, std::pair<TetId, int>> occurrence_;
+  std::vector<Fan> fans_;
+  std::vector<int> taken_;
+  std::map<TetId, int> sector_of_;
+  int num_sectors_ = 0;
+};
+
+}  // namespace
+
+VertexRemoval remove_boundary_vertex(CdtMesh& mesh, const plc::Plc& plc, Recovery& recovery,
+                                     VertexId p) {
+  return Remover(mesh, plc, recovery, p).run();
+}
+
+}  // namespace tetmesh::cdt

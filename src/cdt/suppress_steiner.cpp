@@ -1,0 +1,96 @@
+#include "cdt/suppress_steiner.h"
+
+#include <string>
+#include <vector>
+
+#include "cdt/remove_boundary_vertex.h"
+#include "io/c_number.h"
+#include "tetmesh/error.h"
+
+namespace tetmesh::cdt {
+namespace {
+
+// Facets with a subface between a kept tet and a removed one (or the hull).
+std::vector<char> facets_bounding_domain(const CdtMesh& mesh, const Recovery& recovery,
+                                         const Domain& domain) {
+  std::vector<char> bounding(recovery.facet_subfaces().size(), 0);
+  auto kept = [&](TetId t) { return domain.region[static_cast<std::size_t>(t)] >= 0; };
+  for (std::size_t f = 0; f < bounding.size(); ++f)
+    for (int id : recovery.facet_subfaces()[f]) {
+      const Subface& sf = recovery.subfaces()[static_cast<std::size_t>(id)];
+      const FaceHandle h = mesh.find_face(sf.v[0], sf.v[1], sf.v[2]);
+      if (h == delaunay::kNoFace) continue;
+      const TetId t = delaunay::tet_of(h), u = delaunay::tet_of(mesh.tets().neighbor(h));
+      if (kept(t) != kept(u)) {
+        bounding[f] = 1;
+        break;
+      }
+    }
+  return bounding;
+}
+
+}  // namespace
+
+SuppressStats suppress_boundary_steiner(CdtMesh& mesh, const plc::Plc& plc, Recovery& recovery,
+                                        const Domain& domain, int level) {
+  std::vector<char> facet_kept = facets_bounding_domain(mesh, recovery, domain);
+  if (level >= 2) facet_kept.assign(facet_kept.size(), 1);
+  std::vector<char> segment_kept(plc.segments.size(), level >= 2 ? 1 : 0);
+  for (std::size_t s = 0; s < plc.segments.size(); ++s)
+    for (int f : plc.segments[s].facets)
+      if (facet_kept[static_cast<std::size_t>(f)]) segment_kept[s] = 1;
+
+  auto is_protected = [&](VertexId v) {
+    const int owner = mesh.owner(v);
+    switch (mesh.kind(v)) {
+      case PointKind::OnSegment: return segment_kept[static_cast<std::size_t>(owner)] != 0;
+      case PointKind::OnFacet: return facet_kept[static_cast<std::size_t>(owner)] != 0;
+      default: return false;
+    }
+  };
+  SuppressStats stats;
+  std::vector<VertexId> todo;
+  for (std::size_t v = mesh.num_input_points(); v < mesh.num_points(); ++v)
+    if (is_protected(static_cast<VertexId>(v))) todo.push_back(static_cast<VertexId>(v));
+  // A removal changes its neighbours' stars, so a point that failed is tried again after the
+  // others, while a pass removes something.
+  std::string why;
+  VertexId culprit = -1;
+  while (!todo.empty()) {
+    std::vector<VertexId> failed;
+    for (VertexId v : todo) {
+      const PointKind kind = mesh.kind(v);
+      const VertexRemoval r = remove_boundary_vertex(mesh, plc, recovery, v);
+      if (!r.removed) {
+        failed.push_back(v);
+        why = r.why;
+        culprit = v;
+        continue;
+      }
+      ++(kind == PointKind::OnSegment ? stats.from_segments : stats.from_facets);
+      stats.volume_points += r.volume_points;
+    }
+    if (failed.size() == todo.size()) break;
+    todo = failed;
+  }
+  if (todo.empty()) return stats;
+  const double* p = mesh.point(culprit);
+  auto point_name = [&](int v) {
+    return std::to_string(plc.input_of_vertex[static_cast<std::size_t>(v)] + plc.first_number);
+  };
+  std::string where;
+  if (mesh.kind(culprit) == PointKind::OnSegment) {
+    const plc::Segment& s = plc.segments[static_cast<std::size_t>(mesh.owner(culprit))];
+    where = "segment " + point_name(s.a) + "-" + point_name(s.b);
+  } else {
+    where = "facet " + std::to_string(plc.facets[static_cast<std::size_t>(mesh.owner(culprit))].input_facet +
+                                      plc.first_number);
+  }
+  throw Error(ErrorKind::Infeasible,
+              std::string(level >= 2 ? "-YY" : "-Y") + ": " + std::to_string(todo.size()) +
+                  " Steiner point(s) cannot be kept off the boundary; the one at (" +
+                  io::c_number(p[0], 'g', 17) + ", " + io::c_number(p[1], 'g', 17) + ", " +
+                  io::c_number(p[2], 'g', 17) + ") on " + where + ": " + why);
+}
+
+}  // namespace tetmesh::cdt
