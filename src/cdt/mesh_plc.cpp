@@ -189,12 +189,18 @@ MeshData mesh_plc(const Options& options, const MeshData& in, const LogSink& log
 
   if (options.check >= 2) {
     const CdtCheck c = check_constrained_delaunay(mesh, domain);
-    if (c.violations > 0)
+    // -Y trades the property for the boundary: the interior points that replace boundary
+    // Steiner points, and the flips after them, need not restore it (reported, not required).
+    if (c.violations > 0 && options.no_boundary_split == 0)
       throw Error(ErrorKind::Internal, "the mesh is not constrained Delaunay: " +
                                            std::to_string(c.violations) + " faces fail; " + c.first);
-    if (talk)
+    if (talk && c.violations == 0)
       log("Checking constrained Delaunay property: " + std::to_string(c.checked_faces) +
           " faces off the facets locally Delaunay: ok.");
+    if (talk && c.violations > 0)
+      log("Checking constrained Delaunay property: " + std::to_string(c.violations) + " of " +
+          std::to_string(c.checked_faces) +
+          " faces off the facets are not locally Delaunay (not required with -Y).");
   }
   progress.begin("output", 0);
   MeshData out = output::build_plc_output(options, in, plc, mesh, recovery, domain);
@@ -220,16 +226,29 @@ MeshData mesh_plc(const Options& options, const MeshData& in, const LogSink& log
     log("  Mesh points: " + std::to_string(out.num_points()));
     log("  Mesh tetrahedra: " + std::to_string(out.num_tets()));
     log("  Mesh faces on facets: " + std::to_string(out.num_trifaces()));
-    log("  Steiner points on segments: " + std::to_string(s.steiner_on_segments));
-    log("  Steiner points on facets: " + std::to_string(s.steiner_on_facets));
-    log("  Steiner points in the volume: " +
-        std::to_string(s.steiner_in_volume + suppressed.volume_points));
+    // Net of what -Y took out again; volume points only where a kept tet uses them.
+    std::vector<char> used(mesh.num_points(), 0);
+    for (std::size_t t = 0; t < domain.region.size(); ++t)
+      if (domain.region[t] >= 0)
+        for (int k = 0; k < 4; ++k)
+          used[static_cast<std::size_t>(mesh.tets().vertices(static_cast<TetId>(t))[k])] = 1;
+    std::size_t in_volume = 0;
+    for (std::size_t v = mesh.num_input_points(); v < mesh.num_points(); ++v)
+      if (used[v] && mesh.kind(static_cast<VertexId>(v)) == PointKind::InVolume &&
+          mesh.owner(static_cast<VertexId>(v)) < 0)  // -i points are counted below
+        ++in_volume;
+    log("  Steiner points on segments: " +
+        std::to_string(s.steiner_on_segments - suppressed.from_segments));
+    log("  Steiner points on facets: " +
+        std::to_string(s.steiner_on_facets - suppressed.from_facets));
+    log("  Steiner points in the volume: " + std::to_string(in_volume));
     if (options.no_boundary_split > 0)
-      log("  Removed from the boundary (-Y): " + std::to_string(suppressed.from_segments) +
-          " on segments, " + std::to_string(suppressed.from_facets) + " on facets; " +
-          std::to_string(suppressed.volume_points) + " volume points added instead, " +
-          std::to_string(suppress_flips.flips23 + suppress_flips.flips32) + " flips after, " +
-          std::to_string(suppress_flips.stuck) + " faces left unflippable");
+      log("  -Y: " + std::to_string(suppressed.from_segments) + " segment and " +
+          std::to_string(suppressed.from_facets) +
+          " facet Steiner points of the recovery taken out again, " +
+          std::to_string(suppressed.volume_points) + " points put off the boundary instead (" +
+          std::to_string(in_volume) + " inside the domain), then " +
+          std::to_string(suppress_flips.flips23 + suppress_flips.flips32) + " flips");
     if (options.insert_points)
       log("  Added points (-i): " + std::to_string(extra.inserted) + " inserted, " +
           std::to_string(extra.outside) + " outside the domain, " +

@@ -3,8 +3,6 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 #include <map>
 #include <set>
 #include <vector>
@@ -38,9 +36,7 @@ Tri reversed(const Tri& t) { return {t[1], t[0], t[2]}; }
 bool has_corner(const Tri& t, VertexId v) { return t[0] == v || t[1] == v || t[2] == v; }
 
 // Shape of a tet in doubles (descriptive only): 6V / (sum of squared edges)^(3/2).
-double shape(const CdtMesh& mesh, const Tet& t) {
-  const double* q[4];
-  for (int k = 0; k < 4; ++k) q[k] = mesh.point(t[static_cast<std::size_t>(k)]);
+double shape(const double* const* q) {
   double u[3], v[3], w[3];
   for (int k = 0; k < 3; ++k) {
     u[k] = q[1][k] - q[0][k];
@@ -54,6 +50,12 @@ double shape(const CdtMesh& mesh, const Tet& t) {
     for (int j = i + 1; j < 4; ++j)
       for (int k = 0; k < 3; ++k) edges += (q[i][k] - q[j][k]) * (q[i][k] - q[j][k]);
   return std::fabs(six_v) / std::pow(edges, 1.5);
+}
+
+double shape(const CdtMesh& mesh, const Tet& t) {
+  const double* q[4];
+  for (int k = 0; k < 4; ++k) q[k] = mesh.point(t[static_cast<std::size_t>(k)]);
+  return shape(q);
 }
 
 // Triangles covering the simple polygon `outline` (projected by dropping `axis`), taking at
@@ -409,23 +411,10 @@ class Remover {
       return true;
     }
 
-    // A new point: p moved into the sector along the fans' inward normals.
-    double dir[3] = {0, 0, 0};
-    for (const Fan& fan : fans_)
-      for (int side = 0; side < 2; ++side) {
-        if (fan.sector[side] != s) continue;
-        for (const Tri& t0 : fan.triangles) {
-          const Tri t = side == 0 ? t0 : reversed(t0);
-          double n[3];
-          normal(t, n);
-          const double len = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
-          if (len > 0)
-            for (int k = 0; k < 3; ++k) dir[k] += n[k] / len;
-        }
-      }
-    const double dlen = std::sqrt(dir[0] * dir[0] + dir[1] * dir[1] + dir[2] * dir[2]);
-    // Steps from half the distance to p's nearest neighbour in the sector down to a tiny
-    // fraction of it (a sliver tet may put a face of the sector almost through p).
+    // A new point: p moved into the sector. The faces whose planes pass through or near p
+    // bound where it can go: the new fan triangles (p was on them, up to rounding) and the
+    // faces of slivers that p almost lies on. Directions: the sum of the fans' inward normals,
+    // then with the normals of faces ever farther from p added.
     double nearest = 1e300;
     const double* pp = mesh_.point(p_);
     for (VertexId v : corners) {
@@ -433,52 +422,64 @@ class Remover {
       nearest = std::min(nearest, std::sqrt((w[0] - pp[0]) * (w[0] - pp[0]) + (w[1] - pp[1]) * (w[1] - pp[1]) +
                                             (w[2] - pp[2]) * (w[2] - pp[2])));
     }
-    std::vector<std::array<double, 3>> candidates;
-    if (dlen > 0 && nearest < 1e300) {
-      for (double step = 0.5; step > 1e-12; step *= 0.5)
-        candidates.push_back({pp[0] + step * nearest * dir[0] / dlen,
-                              pp[1] + step * nearest * dir[1] / dlen,
-                              pp[2] + step * nearest * dir[2] / dlen});
+    std::vector<std::array<double, 3>> directions;
+    for (double reach : {-1.0, 1e-9, 1e-3, 1e-1}) {
+      double dir[3] = {0, 0, 0};
+      for (std::size_t i = 0; i < faces.size(); ++i) {
+        double n[3];
+        normal(faces[i], n);
+        const double len = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+        if (len == 0) continue;
+        const double* a = mesh_.point(faces[i][0]);
+        const double h = std::fabs((pp[0] - a[0]) * n[0] + (pp[1] - a[1]) * n[1] + (pp[2] - a[2]) * n[2]) / len;
+        const bool fan_face = i >= tets.size();
+        if (fan_face || h <= reach * nearest)
+          for (int k = 0; k < 3; ++k) dir[k] += n[k] / len;
+      }
+      const double dlen = std::sqrt(dir[0] * dir[0] + dir[1] * dir[1] + dir[2] * dir[2]);
+      if (dlen > 0) directions.push_back({dir[0] / dlen, dir[1] / dlen, dir[2] / dlen});
     }
+    // And towards the middle of each face opposite p.
+    for (TetId t : tets) {
+      const Tri f = face(t, corner_of_p(t));
+      double dir[3];
+      for (int k = 0; k < 3; ++k)
+        dir[k] = (mesh_.point(f[0])[k] + mesh_.point(f[1])[k] + mesh_.point(f[2])[k]) / 3 - pp[k];
+      const double dlen = std::sqrt(dir[0] * dir[0] + dir[1] * dir[1] + dir[2] * dir[2]);
+      if (dlen > 0) directions.push_back({dir[0] / dlen, dir[1] / dlen, dir[2] / dlen});
+    }
+    std::vector<std::array<double, 3>> candidates;
+    if (nearest < 1e300)
+      for (const auto& d : directions)
+        for (double step = 0.5; step > 1e-12; step *= 0.25)
+          candidates.push_back({pp[0] + step * nearest * d[0], pp[1] + step * nearest * d[1],
+                                pp[2] + step * nearest * d[2]});
     // The sector's corner centroid, often better shaped when it is valid.
     std::array<double, 3> centroid{0, 0, 0};
     for (VertexId v : corners)
       for (int k = 0; k < 3; ++k) centroid[static_cast<std::size_t>(k)] += mesh_.point(v)[k] / corners.size();
     candidates.insert(candidates.begin(), centroid);
+    const std::array<double, 3>* chosen = nullptr;
+    double chosen_shape = -1;
+    const VertexId id = static_cast<VertexId>(mesh_.num_points() + new_points.size());
     for (const auto& q : candidates) {
-      bool ok = true;
-      for (const Tri& f : faces)
+      double worst = 1e300;
+      for (const Tri& f : faces) {
         if (orient(f, q.data()) <= 0) {
-          ok = false;
+          worst = -1;
           break;
         }
-      if (!ok) continue;
-      const VertexId id = static_cast<VertexId>(mesh_.num_points() + new_points.size());
-      new_points.push_back(q);
+        worst = std::min(worst, shape_with(f, q.data()));
+      }
+      if (worst > chosen_shape) {
+        chosen_shape = worst;
+        chosen = &q;
+      }
+    }
+    if (chosen) {
+      new_points.push_back(*chosen);
       for (const Tri& f : faces) fresh.push_back({f[0], f[1], f[2], id});
       return true;
-    }
-    if (std::getenv("TETMESH_DEBUG_Y")) {
-      std::fprintf(stderr, "sector %d: %zu faces, %zu tets, dir %g %g %g near %g fans %zu\n", s, faces.size(), tets.size(), dir[0], dir[1], dir[2], nearest, fans_.size());
-      for (const auto& q : candidates) {
-        int bad_link = 0, bad_fan = 0;
-        for (std::size_t i = 0; i < faces.size(); ++i)
-          if (orient(faces[i], q.data()) <= 0) ++(i < tets.size() ? bad_link : bad_fan);
-        std::fprintf(stderr, "  cand: bad link %d bad fan %d\n", bad_link, bad_fan);
-        break;
-      }
-      int bl = 0, bf = 0;
-      for (std::size_t i = 0; i < faces.size(); ++i)
-        if (orient(faces[i], candidates.back().data()) <= 0) ++(i < tets.size() ? bl : bf);
-      std::fprintf(stderr, "  last: bad link %d bad fan %d\n", bl, bf);
-      for (std::size_t i = tets.size(); i < faces.size(); ++i) {
-        double n[3]; normal(faces[i], n);
-        std::fprintf(stderr, "  fanface %zu: (%d %d %d) at p %g, at last %g, n.d %g, kinds %d %d %d\n", i, faces[i][0], faces[i][1], faces[i][2], orient(faces[i], pp), orient(faces[i], candidates.back().data()), n[0]*dir[0]+n[1]*dir[1]+n[2]*dir[2], (int)mesh_.kind(faces[i][0]), (int)mesh_.kind(faces[i][1]), (int)mesh_.kind(faces[i][2]));
-      }
-      for (VertexId v : corners) std::fprintf(stderr, "  v %d: %.17g %.17g %.17g\n", v, mesh_.point(v)[0], mesh_.point(v)[1], mesh_.point(v)[2]);
-      std::fprintf(stderr, "  p %d: %.17g %.17g %.17g\n", p_, pp[0], pp[1], pp[2]);
-      for (const Fan& fan : fans_) { std::fprintf(stderr, "  outline:"); for (VertexId v : fan.outline) std::fprintf(stderr, " %d", v); std::fprintf(stderr, "\n"); }
-      for (const Fan& fan : fans_) std::fprintf(stderr, "  fan facet %d outline %zu tris %zu sectors %d %d\n", fan.facet, fan.outline.size(), fan.triangles.size(), fan.sector[0], fan.sector[1]);
     }
     why = "no point inside one part of its star sees that part's whole boundary";
     return false;
@@ -506,11 +507,6 @@ class Remover {
       if (has_corner(f, kGhost)) continue;
       for (VertexId w : near)
         if (!has_corner(f, w) && orient(f, w) > 0) {
-          if (std::getenv("TETMESH_DEBUG_Y")) {
-            int ghosts = 0;
-            for (TetId t : tets) ghosts += mesh_.tets().is_ghost(t);
-            std::fprintf(stderr, "hull: %zu tets (%d ghost), %zu faces, w=%d kind %d p kind %d\n", tets.size(), ghosts, faces.size(), w, (int)mesh_.kind(w), (int)mesh_.kind(p_));
-          }
           why = "the convex hull would not stay convex without it";
           return false;
         }
@@ -518,6 +514,11 @@ class Remover {
     }
     fresh.insert(fresh.end(), cone.begin(), cone.end());
     return true;
+  }
+
+  double shape_with(const Tri& f, const double* apex) const {
+    const double* q[4] = {mesh_.point(f[0]), mesh_.point(f[1]), mesh_.point(f[2]), apex};
+    return shape(q);
   }
 
   void normal(const Tri& t, double* n) const {

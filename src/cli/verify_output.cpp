@@ -30,7 +30,8 @@ bool verify_output(const Options& o, const MeshData& in, const MeshData& out, st
   if (o.check >= 2) {
     req.delaunay = point_set && !refined;
     // Refinement ends with flips that trade the constrained Delaunay property for quality.
-    req.cdt = o.plc && !refined;
+    // So do -Y's interior Steiner points (cdt/suppress_steiner.h).
+    req.cdt = o.plc && !refined && o.no_boundary_split == 0;
     if (o.quality) req.max_radius_edge = o.min_ratio;
     if (o.fixed_volume) req.max_volume = o.max_volume;
     req.size_bounds = o.varying_volume || !in.facet_constraints.empty() ||

@@ -1,0 +1,117 @@
+// -Y and -YY (cdt/suppress_steiner.h): the generated PLC families of random_plc_fixtures.h,
+// meshed so that no Steiner point lies on the domain's boundary (-Y) or on any facet (-YY).
+// Each mesh must pass the same properties as a plain -p mesh (plc_properties.h: valid, volume,
+// every facet's area covered by faces with its marker), and every output face on a protected
+// facet must have input points only as corners. The suite also checks that the plain -p meshes
+// of these families do put Steiner points on those facets, so the removal is exercised.
+#include <gtest/gtest.h>
+
+#include <set>
+#include <string>
+#include <vector>
+
+#include "plc_properties.h"
+#include "random_plc_fixtures.h"
+#include "tetmesh/error.h"
+#include "tetmesh/tetrahedralize.h"
+
+namespace tetmesh::test {
+namespace {
+
+// Output faces (as listed in .face) with a corner that is not an input point: on the domain's
+// boundary only (boundary_only), or on any facet.
+std::size_t faces_with_steiner_corners(const MeshData& in, const MeshData& out, bool boundary_only) {
+  // A face is on the boundary when only one tet has it.
+  std::map<std::array<int, 3>, int> uses;
+  for (std::size_t t = 0; t < out.num_tets(); ++t)
+    for (int skip = 0; skip < 4; ++skip) {
+      std::array<int, 3> f;
+      int k = 0;
+      for (int c = 0; c < 4; ++c)
+        if (c != skip) f[static_cast<std::size_t>(k++)] = out.tets[4 * t + static_cast<std::size_t>(c)];
+      std::sort(f.begin(), f.end());
+      ++uses[f];
+    }
+  std::size_t found = 0;
+  const int inputs = static_cast<int>(in.num_points());
+  for (std::size_t i = 0; i < out.num_trifaces(); ++i) {
+    std::array<int, 3> f{out.trifaces[3 * i], out.trifaces[3 * i + 1], out.trifaces[3 * i + 2]};
+    std::sort(f.begin(), f.end());
+    if (boundary_only && uses[f] != 1) continue;
+    if (f[2] >= inputs) ++found;  // output points: the input ones first, then Steiner points
+  }
+  return found;
+}
+
+struct Tally {
+  std::size_t cases = 0, refused = 0, plain_with_steiner = 0;
+};
+
+// Meshes c with -p<level Y>, checks it, and with plain -p counts boundary Steiner points.
+void check_case(const PlcCase& c, int level, Tally& tally) {
+  const std::string y = level == 1 ? "Y" : "YY";
+  const bool boundary_only = level == 1;
+  ++tally.cases;
+  const MeshData plain = tetrahedralize("pQ", c.in);
+  if (faces_with_steiner_corners(c.in, plain, boundary_only) > 0) ++tally.plain_with_steiner;
+  MeshData out;
+  try {
+    out = tetrahedralize("pQ" + y, c.in);
+  } catch (const Error& e) {
+    // The only allowed failure: a point -Y could not take out, named in the message.
+    EXPECT_EQ(e.kind(), ErrorKind::Infeasible) << c.name << ": " << e.what();
+    EXPECT_NE(std::string(e.what()).find("cannot be kept off the boundary"), std::string::npos)
+        << c.name << ": " << e.what();
+    ++tally.refused;
+    return;
+  }
+  const std::vector<std::string> problems = check_plc_mesh(c.in, out, c.expected);
+  std::string text;
+  for (const auto& p : problems) text += "\n  " + p;
+  EXPECT_TRUE(problems.empty()) << c.name << " (-p" << y << "):" << text;
+  EXPECT_EQ(faces_with_steiner_corners(c.in, out, boundary_only), 0u)
+      << c.name << " (-p" << y << "): faces on protected facets with Steiner corners";
+}
+
+std::vector<PlcCase> families() {
+  std::vector<PlcCase> cases;
+  Random r(11);
+  for (int levels : {1, 2, 3})
+    for (double bump : {0.2, 0.4})
+      for (int k = 0; k < 2; ++k) cases.push_back(star_polyhedron(r, levels, bump, k));
+  for (int n : {3, 4, 6})
+    for (int k : {-10, -5, 5, 10}) cases.push_back(twisted_prism(n, 0.9 * 180.0 / n * k / 12));
+  cases.push_back(comb(4, 0.05, 0.5));
+  cases.push_back(comb(10, 0.01, 0.8));
+  cases.push_back(comb(16, 0.002, 0.9));
+  for (double degrees : {5.0, 2.0, 1.0}) cases.push_back(wedge_fan(1, degrees, 2.0));
+  for (int n = 0; n < 3; ++n) cases.push_back(box_with_box_hole(r, n));
+  for (int n = 0; n < 2; ++n) cases.push_back(tunnel_box(r, n));
+  return cases;
+}
+
+TEST(KeepBoundary, MinusYKeepsTheDomainBoundaryFreeOfSteinerPoints) {
+  Tally tally;
+  for (const PlcCase& c : families()) check_case(c, 1, tally);
+  std::printf("-Y: %zu cases, %zu with boundary Steiner points under plain -p, %zu refused\n",
+              tally.cases, tally.plain_with_steiner, tally.refused);
+  EXPECT_GE(tally.plain_with_steiner, 10u) << "too few cases exercise the removal";
+  EXPECT_EQ(tally.refused, 0u);
+}
+
+TEST(KeepBoundary, MinusYYKeepsEveryFacetFreeOfSteinerPoints) {
+  Tally tally;
+  Random r(12);
+  std::vector<PlcCase> cases = families();
+  // Internal facets: adjacent boxes and wedges sharing facets.
+  for (int n = 0; n < 2; ++n) cases.push_back(stacked_boxes_with_holed_internal_facet(r));
+  cases.push_back(wedge_fan(5, 5.0, 1.5));
+  for (const PlcCase& c : cases) check_case(c, 2, tally);
+  std::printf("-YY: %zu cases, %zu with facet Steiner points under plain -p, %zu refused\n",
+              tally.cases, tally.plain_with_steiner, tally.refused);
+  EXPECT_GE(tally.plain_with_steiner, 10u) << "too few cases exercise the removal";
+  EXPECT_EQ(tally.refused, 0u);
+}
+
+}  // namespace
+}  // namespace tetmesh::test
