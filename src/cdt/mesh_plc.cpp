@@ -169,8 +169,11 @@ MeshData mesh_plc(const Options& options, const MeshData& in, const LogSink& log
     suppressed = suppress_boundary_steiner(mesh, plc, recovery, conforming,
                                            options.no_boundary_split);
     // The interior points that replaced them sit close to the facets: flip towards Delaunay.
-    if (suppressed.from_segments + suppressed.from_facets > 0)
+    if (suppressed.from_segments + suppressed.from_facets > 0) {
       suppress_flips = restore_delaunay(mesh, recovery.segment_chains());
+      if (remove_added_interior_points(mesh, plc, recovery, suppressed.first_added) > 0)
+        restore_delaunay(mesh, recovery.segment_chains());
+    }
   }
   const double t_recovery = seconds_since(phase);
 
@@ -247,6 +250,7 @@ MeshData mesh_plc(const Options& options, const MeshData& in, const LogSink& log
           std::to_string(suppressed.from_facets) +
           " facet Steiner points of the recovery taken out again, " +
           std::to_string(suppressed.volume_points) + " points put off the boundary instead (" +
+          std::to_string(suppressed.volume_removed) + " removed again, " +
           std::to_string(in_volume) + " inside the domain), then " +
           std::to_string(suppress_flips.flips23 + suppress_flips.flips32) + " flips");
     if (options.insert_points)

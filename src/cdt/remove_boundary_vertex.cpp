@@ -152,6 +152,17 @@ class Remover {
   VertexRemoval run() {
     VertexRemoval r;
     mesh_.for_each_tet_around(p_, [&](TetId t) { star_.push_back(t); });
+    interior_ = mesh_.kind(p_) == PointKind::InVolume;
+    if (interior_) {
+      // No facet through it: one sector, re-filled from a corner or not at all.
+      if (!find_sectors(r.why)) return r;
+      std::vector<Tet> fresh;
+      std::vector<std::array<double, 3>> none;
+      if (num_sectors_ != 1 || !fill_sector(0, fresh, none, r.why)) return r;
+      commit(fresh, none);
+      r.removed = true;
+      return r;
+    }
     if (!find_fans(r.why) || !find_sectors(r.why) || !triangulate_fans(r.why)) return r;
     std::vector<Tet> fresh;
     std::vector<std::array<double, 3>> new_points;
@@ -411,6 +422,10 @@ class Remover {
       return true;
     }
 
+    if (interior_) {
+      why = "no corner of its star sees the whole star";
+      return false;
+    }
     // A new point: p moved into the sector. The faces whose planes pass through or near p
     // bound where it can go: the new fan triangles (p was on them, up to rounding) and the
     // faces of slivers that p almost lies on. Directions: the sum of the fans' inward normals,
@@ -560,11 +575,17 @@ class Remover {
   std::vector<int> taken_;
   std::map<TetId, int> sector_of_;
   int num_sectors_ = 0;
+  bool interior_ = false;  // p is an interior Steiner point (remove_interior_vertex)
 };
 
 }  // namespace
 
 VertexRemoval remove_boundary_vertex(CdtMesh& mesh, const plc::Plc& plc, Recovery& recovery,
+                                     VertexId p) {
+  return Remover(mesh, plc, recovery, p).run();
+}
+
+VertexRemoval remove_interior_vertex(CdtMesh& mesh, const plc::Plc& plc, Recovery& recovery,
                                      VertexId p) {
   return Remover(mesh, plc, recovery, p).run();
 }

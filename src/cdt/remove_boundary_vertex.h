@@ -36,4 +36,9 @@ struct VertexRemoval {
 VertexRemoval remove_boundary_vertex(CdtMesh& mesh, const plc::Plc& plc, Recovery& recovery,
                                      VertexId p);
 
+// p: an interior Steiner point that such a removal added. Removed when one corner of its star
+// sees the whole star (the star is then re-filled as a cone from that corner); else kept.
+VertexRemoval remove_interior_vertex(CdtMesh& mesh, const plc::Plc& plc, Recovery& recovery,
+                                     VertexId p);
+
 }  // namespace tetmesh::cdt

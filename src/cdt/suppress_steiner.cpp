@@ -31,6 +31,31 @@ std::vector<char> facets_bounding_domain(const CdtMesh& mesh, const Recovery& re
 
 }  // namespace
 
+std::size_t remove_added_interior_points(CdtMesh& mesh, const plc::Plc& plc, Recovery& recovery,
+                                         std::size_t first) {
+  std::vector<VertexId> inner;
+  for (std::size_t v = first; v < mesh.num_points(); ++v)
+    if (mesh.kind(static_cast<VertexId>(v)) == PointKind::InVolume &&
+        mesh.owner(static_cast<VertexId>(v)) < 0)
+      inner.push_back(static_cast<VertexId>(v));
+  // In passes: a removal changes its neighbours' stars.
+  std::size_t removed = 0;
+  for (bool progress = true; progress;) {
+    progress = false;
+    std::vector<VertexId> kept;
+    for (VertexId v : inner) {
+      if (remove_interior_vertex(mesh, plc, recovery, v).removed) {
+        ++removed;
+        progress = true;
+      } else {
+        kept.push_back(v);
+      }
+    }
+    inner = kept;
+  }
+  return removed;
+}
+
 SuppressStats suppress_boundary_steiner(CdtMesh& mesh, const plc::Plc& plc, Recovery& recovery,
                                         const Domain& domain, int level) {
   std::vector<char> facet_kept = facets_bounding_domain(mesh, recovery, domain);
@@ -49,6 +74,7 @@ SuppressStats suppress_boundary_steiner(CdtMesh& mesh, const plc::Plc& plc, Reco
     }
   };
   SuppressStats stats;
+  stats.first_added = mesh.num_points();
   std::vector<VertexId> todo;
   for (std::size_t v = mesh.num_input_points(); v < mesh.num_points(); ++v)
     if (is_protected(static_cast<VertexId>(v))) todo.push_back(static_cast<VertexId>(v));
@@ -73,7 +99,10 @@ SuppressStats suppress_boundary_steiner(CdtMesh& mesh, const plc::Plc& plc, Reco
     if (failed.size() == todo.size()) break;
     todo = failed;
   }
-  if (todo.empty()) return stats;
+  if (todo.empty()) {
+    stats.volume_removed = remove_added_interior_points(mesh, plc, recovery, stats.first_added);
+    return stats;
+  }
   const double* p = mesh.point(culprit);
   auto point_name = [&](int v) {
     return std::to_string(plc.input_of_vertex[static_cast<std::size_t>(v)] + plc.first_number);

@@ -20,11 +20,19 @@ namespace tetmesh::cdt {
 struct SuppressStats {
   std::size_t from_segments = 0, from_facets = 0;  // Steiner points removed
   std::size_t volume_points = 0;                   // interior Steiner points added instead
+  std::size_t volume_removed = 0;                  // of those, taken out again afterwards
+  std::size_t first_added = 0;                     // mesh vertex id of the first of them
 };
 
 // level: 1 (-Y) or 2 (-YY). `domain`: the carving of the conforming mesh, which tells which
 // facets bound the domain. Throws Error{Infeasible} when a protected point cannot be removed.
 SuppressStats suppress_boundary_steiner(CdtMesh& mesh, const plc::Plc& plc, Recovery& recovery,
                                         const Domain& domain, int level);
+
+// Takes out the interior Steiner points from vertex id `first` on that -Y added, wherever one
+// corner of a point's star sees the whole star (remove_interior_vertex); returns how many.
+// suppress_boundary_steiner() ends with it; run it again after flips, which change the stars.
+std::size_t remove_added_interior_points(CdtMesh& mesh, const plc::Plc& plc, Recovery& recovery,
+                                         std::size_t first);
 
 }  // namespace tetmesh::cdt
