@@ -367,7 +367,7 @@ class Remover {
   }
 
   // The sector's boundary without p, each face oriented towards the sector's inside.
-  std::vector<Tri> sector_boundary(int s, std::vector<TetId>& tets) const {
+  std::vector<Tri> sector_boundary(int s, std::vector<TetId>& tets, std::vector<char>& on_fan) const {
     std::vector<Tri> faces;
     for (TetId t : star_) {
       if (sector_of_.at(t) != s) continue;
@@ -378,13 +378,36 @@ class Remover {
       for (int side = 0; side < 2; ++side)
         if (fan.sector[side] == s)
           for (const Tri& t : fan.triangles) faces.push_back(side == 0 ? t : reversed(t));
-    return faces;
+    // A new fan triangle may be a face opposite p already: p sat (up to rounding) in the plane
+    // of a sliver tet lying on the facet. The sliver's room vanishes with p, so the two copies
+    // cancel and the tet across that face gets the fan triangle as its own.
+    std::map<Tri, std::size_t> seen;
+    std::vector<char> cancelled(faces.size(), 0);
+    for (std::size_t i = 0; i < faces.size(); ++i) {
+      Tri key = faces[i];
+      std::sort(key.begin(), key.end());
+      auto [it, fresh] = seen.emplace(key, i);
+      if (!fresh && !cancelled[it->second]) {
+        cancelled[i] = cancelled[it->second] = 1;
+        seen.erase(it);
+      }
+    }
+    std::vector<Tri> kept;
+    on_fan.clear();
+    for (std::size_t i = 0; i < faces.size(); ++i)
+      if (!cancelled[i]) {
+        kept.push_back(faces[i]);
+        on_fan.push_back(i >= tets.size() ? 1 : 0);
+      }
+    return kept;
   }
 
   bool fill_sector(int s, std::vector<Tet>& fresh, std::vector<std::array<double, 3>>& new_points,
                    std::string& why) {
     std::vector<TetId> tets;
-    const std::vector<Tri> faces = sector_boundary(s, tets);
+    std::vector<char> on_fan;
+    const std::vector<Tri> faces = sector_boundary(s, tets, on_fan);
+    if (faces.empty()) return true;  // only slivers on the facets: they vanish with p
     bool ghost = false;
     for (const Tri& f : faces)
       if (has_corner(f, kGhost)) ghost = true;
@@ -447,7 +470,7 @@ class Remover {
         if (len == 0) continue;
         const double* a = mesh_.point(faces[i][0]);
         const double h = std::fabs((pp[0] - a[0]) * n[0] + (pp[1] - a[1]) * n[1] + (pp[2] - a[2]) * n[2]) / len;
-        const bool fan_face = i >= tets.size();
+        const bool fan_face = on_fan[i] != 0;
         if (fan_face || h <= reach * nearest)
           for (int k = 0; k < 3; ++k) dir[k] += n[k] / len;
       }
@@ -463,29 +486,33 @@ class Remover {
       const double dlen = std::sqrt(dir[0] * dir[0] + dir[1] * dir[1] + dir[2] * dir[2]);
       if (dlen > 0) directions.push_back({dir[0] / dlen, dir[1] / dlen, dir[2] / dlen});
     }
-    std::vector<std::array<double, 3>> candidates;
-    if (nearest < 1e300)
-      for (const auto& d : directions)
-        for (double step = 0.5; step > 1e-12; step *= 0.25)
-          candidates.push_back({pp[0] + step * nearest * d[0], pp[1] + step * nearest * d[1],
-                                pp[2] + step * nearest * d[2]});
-    // The sector's corner centroid, often better shaped when it is valid.
+    // Along each direction the longest valid step of a halving sequence; of those (and the
+    // corners' centroid) the one whose worst tet is best shaped.
+    auto valid = [&](const std::array<double, 3>& q) {
+      for (const Tri& f : faces)
+        if (orient(f, q.data()) <= 0) return false;
+      return true;
+    };
     std::array<double, 3> centroid{0, 0, 0};
     for (VertexId v : corners)
       for (int k = 0; k < 3; ++k) centroid[static_cast<std::size_t>(k)] += mesh_.point(v)[k] / corners.size();
-    candidates.insert(candidates.begin(), centroid);
+    std::vector<std::array<double, 3>> candidates;
+    if (valid(centroid)) candidates.push_back(centroid);
+    if (nearest < 1e300)
+      for (const auto& d : directions)
+        for (double step = 0.5; step > 1e-12; step *= 0.25) {
+          const std::array<double, 3> q{pp[0] + step * nearest * d[0], pp[1] + step * nearest * d[1],
+                                        pp[2] + step * nearest * d[2]};
+          if (!valid(q)) continue;
+          candidates.push_back(q);
+          break;
+        }
     const std::array<double, 3>* chosen = nullptr;
     double chosen_shape = -1;
     const VertexId id = static_cast<VertexId>(mesh_.num_points() + new_points.size());
     for (const auto& q : candidates) {
       double worst = 1e300;
-      for (const Tri& f : faces) {
-        if (orient(f, q.data()) <= 0) {
-          worst = -1;
-          break;
-        }
-        worst = std::min(worst, shape_with(f, q.data()));
-      }
+      for (const Tri& f : faces) worst = std::min(worst, shape_with(f, q.data()));
       if (worst > chosen_shape) {
         chosen_shape = worst;
         chosen = &q;
