@@ -59,8 +59,9 @@ double shape(const CdtMesh& mesh, const Tet& t) {
 }
 
 // Triangles covering the simple polygon `outline` (projected by dropping `axis`), taking at
-// each step the valid ear of best shape. Exact orient2d decides what is an ear, except that
-// three points of one segment count as collinear; empty when no ear is found.
+// each step the valid ear of best shape, but first any ear that is in `preferred` (sorted
+// corners). Exact orient2d decides what is an ear, except that three points of one segment
+// count as collinear; empty when no ear is found.
 // True when a, b and c all lie on one PLC segment (its endpoints or its Steiner points): they
 // are collinear by construction, though rounding may have moved a Steiner point off the line.
 bool on_one_segment(const CdtMesh& mesh, const plc::Plc& plc, VertexId a, VertexId b, VertexId c) {
@@ -78,7 +79,8 @@ bool on_one_segment(const CdtMesh& mesh, const plc::Plc& plc, VertexId a, Vertex
 }
 
 std::vector<Tri> best_ear_triangulation(const CdtMesh& mesh, const plc::Plc& plc,
-                                        const std::vector<VertexId>& outline, int axis) {
+                                        const std::vector<VertexId>& outline, int axis,
+                                        const std::set<Tri>& preferred) {
   std::vector<VertexId> ring = outline;
   auto orient = [&](VertexId a, VertexId b, VertexId c) {
     if (on_one_segment(mesh, plc, a, b, c)) return 0.0;
@@ -129,7 +131,9 @@ std::vector<Tri> best_ear_triangulation(const CdtMesh& mesh, const plc::Plc& plc
         flat_rest = orient(ring[i0], ring[i1], ring[i2]) == 0;
       }
       if (flat_rest) continue;
-      const double s = triangle_shape(a, b, c);
+      Tri key{a, b, c};
+      std::sort(key.begin(), key.end());
+      const double s = preferred.count(key) ? 1e300 : triangle_shape(a, b, c);
       if (s > best_shape) {
         best_shape = s;
         best = k;
@@ -336,11 +340,20 @@ class Remover {
   }
 
   bool triangulate_fans(std::string& why) {
+    // Faces opposite p that lie on a facet (p sat in a sliver there): the fan triangulation
+    // takes them first, so that they cancel in sector_boundary() instead of facing a fan
+    // triangle that overlaps them.
+    std::set<Tri> link;
+    for (TetId t : star_) {
+      Tri f = face(t, corner_of_p(t));
+      std::sort(f.begin(), f.end());
+      link.insert(f);
+    }
     for (Fan& fan : fans_) {
       const auto& plane = plc_.facets[static_cast<std::size_t>(fan.facet)].plane;
       const int axis = plc::projection_axis(plc_.point(plane[0]), plc_.point(plane[1]),
                                             plc_.point(plane[2]));
-      fan.triangles = axis < 0 ? std::vector<Tri>{} : best_ear_triangulation(mesh_, plc_, fan.outline, axis);
+      fan.triangles = axis < 0 ? std::vector<Tri>{} : best_ear_triangulation(mesh_, plc_, fan.outline, axis, link);
       if (fan.triangles.empty()) {
         why = "its outline in facet " + facet_name(fan.facet) + " is not simple in the plane";
         return false;
