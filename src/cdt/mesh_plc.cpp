@@ -170,9 +170,16 @@ MeshData mesh_plc(const Options& options, const MeshData& in, const LogSink& log
                                            options.no_boundary_split);
     // The interior points that replaced them sit close to the facets: flip towards Delaunay.
     if (suppressed.from_segments + suppressed.from_facets > 0) {
-      suppress_flips = restore_delaunay(mesh, recovery.segment_chains());
-      if (remove_added_interior_points(mesh, plc, recovery, suppressed.first_added) > 0)
-        restore_delaunay(mesh, recovery.segment_chains());
+      // Flips change the stars of the interior points: try them again after each round.
+      for (int round = 0; round < 4; ++round) {
+        const FlipStats f = restore_delaunay(mesh, recovery.segment_chains());
+        suppress_flips.flips23 += f.flips23;
+        suppress_flips.flips32 += f.flips32;
+        const std::size_t gone =
+            remove_added_interior_points(mesh, plc, recovery, suppressed.first_added);
+        suppressed.volume_removed += gone;
+        if (gone == 0) break;
+      }
     }
   }
   const double t_recovery = seconds_since(phase);
