@@ -49,7 +49,7 @@ double shape(const double* const* q) {
   for (int i = 0; i < 4; ++i)
     for (int j = i + 1; j < 4; ++j)
       for (int k = 0; k < 3; ++k) edges += (q[i][k] - q[j][k]) * (q[i][k] - q[j][k]);
-  return std::fabs(six_v) / std::pow(edges, 1.5);
+  return std::fabs(six_v) / (edges * std::sqrt(edges));
 }
 
 double shape(const CdtMesh& mesh, const Tet& t) {
@@ -436,19 +436,21 @@ class Remover {
     std::vector<Tet> best;
     double best_shape = -1;
     for (VertexId v : corners) {
-      std::vector<Tet> cone;
-      double worst = 1e300;
       bool ok = true;
-      for (const Tri& f : faces) {
-        if (has_corner(f, v)) continue;
-        if (orient(f, v) <= 0) {
+      for (const Tri& f : faces)
+        if (!has_corner(f, v) && orient(f, v) <= 0) {
           ok = false;
           break;
         }
+      if (!ok) continue;
+      std::vector<Tet> cone;
+      double worst = 1e300;
+      for (const Tri& f : faces) {
+        if (has_corner(f, v)) continue;
         cone.push_back({f[0], f[1], f[2], v});
         worst = std::min(worst, shape(mesh_, cone.back()));
       }
-      if (ok && worst > best_shape) {
+      if (worst > best_shape) {
         best_shape = worst;
         best = cone;
       }
