@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <functional>
 #include <map>
 #include <set>
 #include <vector>
@@ -28,6 +29,7 @@ struct Fan {
   std::vector<int> subfaces;
   std::vector<VertexId> outline;
   std::vector<Tri> triangles;
+  std::vector<std::vector<Tri>> alternatives;  // other triangulations of the outline, oriented
   int sector[2] = {-1, -1};
 };
 
@@ -148,7 +150,74 @@ std::vector<Tri> best_ear_triangulation(const CdtMesh& mesh, const plc::Plc& plc
   return triangles;
 }
 
+// Up to `limit` triangulations of the simple polygon `outline` in the projection that drops
+// `axis` (same orientation rules as best_ear_triangulation), for the search in Remover::run().
+std::vector<std::vector<Tri>> triangulations(const CdtMesh& mesh, const plc::Plc& plc,
+                                             const std::vector<VertexId>& ring, int axis,
+                                             std::size_t limit) {
+  const std::size_t n = ring.size();
+  auto orient = [&](VertexId a, VertexId b, VertexId c) {
+    if (on_one_segment(mesh, plc, a, b, c)) return 0.0;
+    return plc::orient2d_dropped(mesh.point(a), mesh.point(b), mesh.point(c), axis);
+  };
+  std::size_t low = 0;
+  for (std::size_t i = 1; i < n; ++i)
+    if (plc::drop_axis(mesh.point(ring[i]), axis) < plc::drop_axis(mesh.point(ring[low]), axis)) low = i;
+  const double turn = orient(ring[(low + n - 1) % n], ring[low], ring[(low + 1) % n]);
+  if (turn == 0) return {};
+  const double ccw = turn > 0 ? 1 : -1;
+  // Segments u-v and a-b cross at a point inside both (exact; shared ends do not count).
+  auto cross = [&](VertexId u, VertexId v, VertexId a, VertexId b) {
+    if (u == a || u == b || v == a || v == b) return false;
+    const double o1 = orient(u, v, a), o2 = orient(u, v, b), o3 = orient(a, b, u), o4 = orient(a, b, v);
+    return o1 * o2 < 0 && o3 * o4 < 0;
+  };
+  auto valid = [&](std::size_t i, std::size_t k, std::size_t j) {
+    const VertexId a = ring[i], b = ring[k], c = ring[j];
+    if (orient(a, b, c) * ccw <= 0) return false;
+    for (std::size_t m = 0; m < n; ++m) {
+      const VertexId d = ring[m];
+      if (d == a || d == b || d == c) continue;
+      if (orient(a, b, d) * ccw >= 0 && orient(b, c, d) * ccw >= 0 && orient(c, a, d) * ccw >= 0)
+        return false;
+      const VertexId e = ring[(m + 1) % n];
+      if (cross(d, e, a, b) || cross(d, e, b, c) || cross(d, e, c, a)) return false;
+    }
+    return true;
+  };
+  std::map<std::pair<std::size_t, std::size_t>, std::vector<std::vector<Tri>>> memo;
+  std::function<const std::vector<std::vector<Tri>>&(std::size_t, std::size_t)> solve =
+      [&](std::size_t i, std::size_t j) -> const std::vector<std::vector<Tri>>& {
+    auto key = std::make_pair(i, j);
+    auto it = memo.find(key);
+    if (it != memo.end()) return it->second;
+    std::vector<std::vector<Tri>> out;
+    if (j == i + 1) {
+      out.push_back({});
+    } else {
+      for (std::size_t k = i + 1; k < j && out.size() < limit; ++k) {
+        if (!valid(i, k, j)) continue;
+        const auto left = solve(i, k);
+        const auto right = solve(k, j);
+        for (const auto& l : left)
+          for (const auto& r : right) {
+            if (out.size() >= limit) break;
+            std::vector<Tri> t = l;
+            t.insert(t.end(), r.begin(), r.end());
+            t.push_back({ring[i], ring[k], ring[j]});
+            out.push_back(std::move(t));
+          }
+      }
+    }
+    return memo[key] = std::move(out);
+  };
+  return solve(0, n - 1);
+}
+
 class Remover {
+  static constexpr std::size_t kAlternatives = 16;  // triangulations kept per fan outline
+  static constexpr std::size_t kCombinations = 64;  // combinations of them tried
+
  public:
   Remover(CdtMesh& mesh, const plc::Plc& plc, Recovery& recovery, VertexId p)
       : mesh_(mesh), plc_(plc), recovery_(recovery), p_(p) {}
@@ -170,8 +239,36 @@ class Remover {
     if (!find_fans(r.why) || !find_sectors(r.why) || !triangulate_fans(r.why)) return r;
     std::vector<Tet> fresh;
     std::vector<std::array<double, 3>> new_points;
-    for (int s = 0; s < num_sectors_; ++s)
-      if (!fill_sector(s, fresh, new_points, r.why)) return r;
+    bool filled = fill_all(fresh, new_points, r.why);
+    if (!filled || !new_points.empty()) {
+      // Another triangulation of the outlines may need no new point (or make one possible):
+      // try the combinations of each fan's alternatives, a bounded number of them.
+      std::vector<std::size_t> choice(fans_.size(), 0);
+      std::vector<std::vector<Tri>> greedy;
+      for (const Fan& fan : fans_) greedy.push_back(fan.triangles);
+      std::vector<std::vector<Tri>> best = greedy;
+      for (std::size_t tried = 0; tried < kCombinations; ++tried) {
+        // Next combination (odometer over the fans' alternatives).
+        std::size_t f = 0;
+        while (f < fans_.size() && ++choice[f] > fans_[f].alternatives.size()) choice[f++] = 0;
+        if (f == fans_.size()) break;
+        for (std::size_t k = 0; k < fans_.size(); ++k)
+          fans_[k].triangles = choice[k] == 0 ? greedy[k] : fans_[k].alternatives[choice[k] - 1];
+        std::vector<Tet> try_fresh;
+        std::vector<std::array<double, 3>> try_points;
+        std::string try_why;
+        if (!fill_all(try_fresh, try_points, try_why)) continue;
+        if (!filled || try_points.size() < new_points.size()) {
+          filled = true;
+          fresh = try_fresh;
+          new_points = try_points;
+          for (std::size_t k = 0; k < fans_.size(); ++k) best[k] = fans_[k].triangles;
+          if (new_points.empty()) break;
+        }
+      }
+      for (std::size_t k = 0; k < fans_.size(); ++k) fans_[k].triangles = best[k];
+      if (!filled) return r;
+    }
     commit(fresh, new_points);
     r.removed = true;
     r.volume_points = new_points.size();
@@ -371,11 +468,25 @@ class Remover {
         why = "its subfaces are flat in the projection";
         return false;
       }
-      for (Tri& t : fan.triangles) {
-        const double s = plc::orient2d_dropped(mesh_.point(t[0]), mesh_.point(t[1]), mesh_.point(t[2]), axis);
-        if ((s > 0) != (reference > 0)) t = reversed(t);
+      auto orient_like_fan = [&](std::vector<Tri>& triangles) {
+        for (Tri& t : triangles) {
+          const double s = plc::orient2d_dropped(mesh_.point(t[0]), mesh_.point(t[1]), mesh_.point(t[2]), axis);
+          if ((s > 0) != (reference > 0)) t = reversed(t);
+        }
+      };
+      orient_like_fan(fan.triangles);
+      if (fan.outline.size() > 3) {
+        fan.alternatives = triangulations(mesh_, plc_, fan.outline, axis, kAlternatives);
+        for (auto& a : fan.alternatives) orient_like_fan(a);
       }
     }
+    return true;
+  }
+
+  bool fill_all(std::vector<Tet>& fresh, std::vector<std::array<double, 3>>& new_points,
+                std::string& why) {
+    for (int s = 0; s < num_sectors_; ++s)
+      if (!fill_sector(s, fresh, new_points, why)) return false;
     return true;
   }
 
