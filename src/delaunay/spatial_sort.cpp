@@ -38,8 +38,10 @@ struct Orientation {
   std::array<std::uint8_t, 3> axis{0, 1, 2};  // transposed axis j reads input axis axis[j]
   std::array<std::uint8_t, 3> flip{0, 0, 0};  // ... inverted when flip[j]
   std::uint8_t parity = 0;                    // Gray-code parity of the levels above
-  bool operator==(const Orientation& o) const {
-    return axis == o.axis && flip == o.flip && parity == o.parity;
+  // A distinct number below 1024 for each state (2 bits an axis, 1 a flip, 1 the parity).
+  unsigned code() const {
+    return static_cast<unsigned>(axis[0] | axis[1] << 2 | axis[2] << 4 | flip[0] << 6 |
+                                 flip[1] << 7 | flip[2] << 8 | parity << 9);
   }
 };
 
@@ -71,11 +73,17 @@ struct HilbertTable {
 
 HilbertTable build_hilbert_table() {
   std::vector<Orientation> states(1);
+  // State numbers by code, 0 = not reached yet (a linear search per step made building the
+  // table cost 3 million instructions, most of a small -p run).
+  std::array<std::uint16_t, 1024> number_of{};
+  number_of[states[0].code()] = 1;
   auto number = [&](const Orientation& s) {
-    for (std::size_t k = 0; k < states.size(); ++k)
-      if (states[k] == s) return static_cast<unsigned>(k);
-    states.push_back(s);
-    return static_cast<unsigned>(states.size() - 1);
+    std::uint16_t& n = number_of[s.code()];
+    if (n == 0) {
+      states.push_back(s);
+      n = static_cast<std::uint16_t>(states.size());
+    }
+    return static_cast<unsigned>(n - 1);
   };
   HilbertTable t;
   for (unsigned o = 0; o < 8; ++o) {
