@@ -147,14 +147,25 @@ TriangleContact triangle_contact(const double* const p[3], const int p_ids[3],
 
   double oq[3], op[3];  // q's corners against p's plane, and p's against q's
   // A shared corner is on both planes: 0 without the exact evaluation an exact zero costs.
+  // When every unshared corner of one triangle is strictly on one side of the other's plane,
+  // that triangle meets the plane only in the shared corners (a common vertex or edge, or
+  // nothing): no contact. This also settles most neighbours on a surface at once.
+  auto one_side = [](const double o[3], const int ids[3], const int other[3]) {
+    int unshared = 0, above = 0, below = 0;
+    for (int i = 0; i < 3; ++i) {
+      if (position_of(ids[i], other) >= 0) continue;
+      ++unshared;
+      above += o[i] > 0;
+      below += o[i] < 0;
+    }
+    return unshared > 0 && (above == unshared || below == unshared);
+  };
   for (int i = 0; i < 3; ++i)
     oq[i] = position_of(q_ids[i], p_ids) >= 0 ? 0.0 : orient3d(p[0], p[1], p[2], q[i]);
-  if ((oq[0] > 0 && oq[1] > 0 && oq[2] > 0) || (oq[0] < 0 && oq[1] < 0 && oq[2] < 0))
-    return TriangleContact::None;
+  if (one_side(oq, q_ids, p_ids)) return TriangleContact::None;
   for (int i = 0; i < 3; ++i)
     op[i] = position_of(p_ids[i], q_ids) >= 0 ? 0.0 : orient3d(q[0], q[1], q[2], p[i]);
-  if ((op[0] > 0 && op[1] > 0 && op[2] > 0) || (op[0] < 0 && op[1] < 0 && op[2] < 0))
-    return TriangleContact::None;
+  if (one_side(op, p_ids, q_ids)) return TriangleContact::None;
 
   int p_axis = projection_axis(p[0], p[1], p[2]);
   int q_axis = projection_axis(q[0], q[1], q[2]);
