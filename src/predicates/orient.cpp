@@ -16,6 +16,9 @@ double orient2d_exact_general(const double* a, const double* b, const double* c)
 }
 
 double orient2d_exact(const double* a, const double* b, const double* c) {
+  // Three points on a line x = const or y = const: exactly 0, as the evaluation would say.
+  for (int k = 0; k < 2; ++k)
+    if (a[k] == c[k] && b[k] == c[k]) return 0.0;
   double value;
   if (orient2d_exact_unscaled(a, b, c, value)) return value;
   return orient2d_exact_general(a, b, c);
@@ -45,6 +48,10 @@ double orient3d_exact_general(const double* a, const double* b, const double* c,
 }
 
 double orient3d_exact(const double* a, const double* b, const double* c, const double* d) {
+  // Four points in a plane x, y or z = const (flat faces of machined parts): exactly 0, as the
+  // evaluation would say, without it.
+  for (int k = 0; k < 3; ++k)
+    if (a[k] == d[k] && b[k] == d[k] && c[k] == d[k]) return 0.0;
   double value;
   if (orient3d_exact_unscaled(a, b, c, d, value)) return value;
   return orient3d_exact_general(a, b, c, d);

@@ -133,6 +133,27 @@ TEST(ExactUnscaled, DeclinesWhatNeedsScalingAndTheExactStagesStillAgree) {
   EXPECT_TRUE(same_double(insphere_exact(a, b, e, f, g), insphere_exact_general(a, b, e, f, g)));
 }
 
+TEST(ExactUnscaled, AxisPlanesAreExactZerosLikeTheGeneralEvaluation) {
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> u(-2, 2);
+  for (int i = 0; i < 3000; ++i) {
+    double p[4][3];
+    for (auto& q : p)
+      for (double& x : q) x = u(rng);
+    const int k = i % 3;
+    for (auto& q : p) q[k] = i % 2 ? -0.0 : p[0][k];  // a plane x_k = const (-0 and 0 too)
+    if (i % 4 == 1) p[2][k] = 0.0;  // +0 among -0
+    EXPECT_TRUE(same_double(orient3d_exact(p[0], p[1], p[2], p[3]),
+                            orient3d_exact_general(p[0], p[1], p[2], p[3])));
+    EXPECT_TRUE(same_double(orient2d_exact(p[0], p[1], p[2]), orient2d_exact_general(p[0], p[1], p[2])));
+    if (HasFailure()) break;
+  }
+  const double a[3] = {0.5, 1, 7}, b[3] = {0.5, -3, 1e-9}, c[3] = {0.5, 2, 2}, d[3] = {0.5, 0, 0};
+  EXPECT_EQ(orient3d_exact(a, b, c, d), 0.0);
+  const double e[3] = {0.5 + 0x1p-52, 0, 0};  // off the plane x = 0.5 by one ulp
+  EXPECT_NE(orient3d_exact(a, b, c, e), 0.0);
+}
+
 TEST(ExactUnscaled, AgreesAtTheEdgesOfTheUnscaledWindow) {
   // Magnitudes either side of the quick range [2^-100, 2^190) and of the expansion window.
   const double values[] = {0,         0x1p-101,  0x1p-100, 0x1.8p-100, 0x1p-214, 0x1p-215,
