@@ -88,6 +88,21 @@ bool interiors_overlap_2d(const Point2 s[3], const Point2 t[3]) {
   return !separates(s, t) && !separates(t, s);
 }
 
+// Some edge line of triangle a has all of b strictly on its outer side: the closed triangles
+// are disjoint.
+bool strictly_separated_2d(const Point2 a[3], const Point2 b[3]) {
+  for (int i = 0; i < 3; ++i) {
+    const Point2& u = a[i];
+    const Point2& v = a[(i + 1) % 3];
+    const int inside = sign(orient2d(u.data(), v.data(), a[(i + 2) % 3].data()));
+    bool outside = true;
+    for (int j = 0; j < 3 && outside; ++j)
+      outside = sign(orient2d(u.data(), v.data(), b[j].data())) * inside < 0;
+    if (outside) return true;
+  }
+  return false;
+}
+
 enum class EdgeHit { None, Touch, Pierce };
 
 // Edge pq (ids p_id, q_id; orientations op, oq against t's plane) against triangle t.
@@ -171,6 +186,16 @@ TriangleContact triangle_contact(const double* const p[3], const int p_ids[3],
   int q_axis = projection_axis(q[0], q[1], q[2]);
   if (p_axis < 0 || q_axis < 0) return TriangleContact::None;  // degenerate: precondition
   bool coplanar = oq[0] == 0 && oq[1] == 0 && oq[2] == 0;
+  if (coplanar && shared == 0) {
+    // Coplanar neighbours on a flat face whose boxes overlap are mostly apart: an edge line of
+    // one with the other strictly outside proves it in a few orient2d calls.
+    Point2 s[3], t[3];
+    for (int i = 0; i < 3; ++i) {
+      s[i] = drop_axis(p[i], p_axis);
+      t[i] = drop_axis(q[i], p_axis);
+    }
+    if (strictly_separated_2d(s, t) || strictly_separated_2d(t, s)) return TriangleContact::None;
+  }
 
   EdgeHit worst = EdgeHit::None;
   auto consider = [&worst](EdgeHit hit) {
