@@ -7,6 +7,8 @@
 // Readers that come after the points check every index against the points already read.
 // Any problem throws Error{Input} (or Error{Io} when the file cannot be opened) with a message
 // "file:line: what is wrong"; no reader crashes, hangs or trusts a declared count for memory.
+// Readers that fill facets also fill MeshData::facet_sources (the file name they were given and
+// each facet's line, or byte offset in a binary file), which the PLC checks name in their errors.
 //
 // Each read_X(path, mesh) reads a file; parse_X(text, name, mesh) parses text already in memory
 // (`name` is used in messages). Writers take the full output path and WriteOptions; they print

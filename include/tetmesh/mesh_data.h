@@ -19,6 +19,9 @@
 //      segment_constraints 3n doubles: point a, point b (0-based), max length (.var)
 //  * A facet is a list of polygons (each a list of point indices, 1 or 2 corners allowed for
 //    isolated points and segments) and a list of facet hole points (3 doubles each).
+//  * facet_sources says where each facet was read from, so that errors about a facet name its
+//    place ("bar.poly:23: facet 5 is not planar ..."). The readers fill it; it is empty for
+//    facets built in memory, whose messages then name the facet only.
 #pragma once
 
 #include <cstddef>
@@ -30,6 +33,25 @@ namespace tetmesh {
 struct Facet {
   std::vector<std::vector<int>> polygons;
   std::vector<double> holes;  // 3 per hole point
+};
+
+// Where the facets came from: the file and, per facet, the line of its record (text formats)
+// or the byte offset of its record (binary formats), as the readers' own messages name them.
+struct FacetSources {
+  std::string file;               // empty: unknown
+  std::vector<long long> places;  // one per facet, or empty
+  bool bytes = false;             // places are byte offsets, not lines
+
+  // "bar.poly:23" or "bar.stl: byte 684" for facet f (0-based); "" when unknown.
+  std::string place(std::size_t f) const {
+    if (file.empty() || f >= places.size()) return "";
+    return file + (bytes ? ": byte " : ":") + std::to_string(places[f]);
+  }
+  void clear() {
+    file.clear();
+    places.clear();
+    bytes = false;
+  }
 };
 
 struct MeshData {
@@ -54,6 +76,7 @@ struct MeshData {
 
   std::vector<Facet> facets;
   std::vector<int> facet_markers;  // one per facet, or empty
+  FacetSources facet_sources;      // where each facet was read (see above), or empty
   std::vector<double> holes;
   std::vector<double> regions;
   std::vector<double> facet_constraints;

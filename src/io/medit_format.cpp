@@ -148,6 +148,7 @@ void parse_medit(std::string_view text, const std::string& name, MeshData& m) {
   std::size_t np = points.size() / 3;
   std::vector<Facet> facets;
   std::vector<int> facet_markers;
+  FacetSources sources{name, {}, false};
   std::vector<long long> corners;
   auto add_faces = [&](const Items& items, const char* kind) {
     std::size_t k = items.corners;
@@ -160,6 +161,7 @@ void parse_medit(std::string_view text, const std::string& name, MeshData& m) {
       }));
       facets.push_back(std::move(f));
       facet_markers.push_back(items.ref[i]);
+      sources.places.push_back(items.line[i]);
     }
   };
   add_faces(triangles, "triangle");
@@ -195,6 +197,7 @@ void parse_medit(std::string_view text, const std::string& name, MeshData& m) {
   m.point_markers = std::move(point_refs);
   m.facets = std::move(facets);
   m.facet_markers = std::move(facet_markers);
+  m.facet_sources = std::move(sources);
   m.edges = std::move(edge_list);
   m.edge_markers = std::move(edges.ref);
   m.tets = std::move(tet_list);

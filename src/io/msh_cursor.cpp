@@ -44,6 +44,21 @@ std::string MshCursor::where(std::size_t offset) const {
   return name_ + ":" + std::to_string(line);
 }
 
+std::vector<long long> MshCursor::lines_of(const std::vector<long long>& offsets) const {
+  std::vector<long long> lines;
+  lines.reserve(offsets.size());
+  std::size_t at = 0;
+  long long line = 1;
+  for (long long o : offsets) {
+    std::size_t target = std::min(static_cast<std::size_t>(o), data_.size());
+    if (target < at) at = 0, line = 1;  // out of order: count again from the start
+    line += std::count(data_.begin() + at, data_.begin() + target, '\n');
+    at = target;
+    lines.push_back(line);
+  }
+  return lines;
+}
+
 void MshCursor::fail_at(std::size_t offset, const std::string& message) const {
   throw Error(ErrorKind::Input, where(offset) + ": " + message);
 }

@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "io/binary_cursor.h"
 
@@ -58,6 +59,9 @@ class MshCursor {
 
   // "x.msh:12" (ascii) or "x.msh: byte 345" (binary) for a byte offset.
   std::string where(std::size_t offset) const;
+  // The lines of byte offsets (ascii files), in one pass over the text when they come in file
+  // order, as the elements' offsets do.
+  std::vector<long long> lines_of(const std::vector<long long>& offsets) const;
   [[noreturn]] void fail(const std::string& message) const { fail_at(last_, message); }
   [[noreturn]] void fail_at(std::size_t offset, const std::string& message) const;
 

@@ -124,6 +124,7 @@ void MshMesh::add_element(MshKeep kind, int num_nodes, std::uint64_t element_tag
     facets_.push_back(std::move(f));
     facet_markers_.push_back(marker);
     facet_physical_.push_back(physical);
+    facet_offsets_.push_back(static_cast<long long>(offset));
     return;
   }
 
@@ -186,6 +187,10 @@ void MshMesh::install(MeshData& m, const MshNamedValues& names) {
   m.point_markers.clear();
   m.facets = std::move(facets_);
   m.facet_markers = std::move(facet_markers_);
+  m.facet_sources.file = cursor_.name();
+  m.facet_sources.bytes = cursor_.binary();
+  m.facet_sources.places =
+      cursor_.binary() ? std::move(facet_offsets_) : cursor_.lines_of(facet_offsets_);
   m.edges.clear();
   m.edge_markers.clear();
   m.tets = std::move(tets_);

@@ -82,6 +82,7 @@ class MshMesh {
   std::vector<Facet> facets_;
   std::vector<int> facet_markers_;
   std::vector<char> facet_physical_;
+  std::vector<long long> facet_offsets_;  // byte offset of each facet's element
   std::vector<int> tets_;
   std::vector<int> tet_markers_;
   std::vector<char> tet_physical_;

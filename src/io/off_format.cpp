@@ -69,10 +69,13 @@ void parse_off(std::string_view text, const std::string& name, MeshData& m) {
   std::size_t num_points = points.size() / 3;
   std::vector<Facet> facets;
   facets.reserve(std::min<std::size_t>(nf, r.remaining_bytes() / 8));
+  FacetSources sources{name, {}, false};
+  sources.places.reserve(facets.capacity());
   std::vector<long long> corners;
   for (int f = 0; f < nf; ++f) {
     if (!r.next_record())
       r.fail("file ends after " + std::to_string(f) + " of " + std::to_string(nf) + " faces");
+    sources.places.push_back(r.line());
     auto entity = [&] { return "face " + std::to_string(f); };
     int n = r.take_int("number of face corners");
     if (n < 0) r.fail(entity() + " has a negative number of corners (" + std::to_string(n) + ")");
@@ -89,7 +92,7 @@ void parse_off(std::string_view text, const std::string& name, MeshData& m) {
     facets.push_back(std::move(facet));
   }
 
-  install_surface(m, std::move(points), std::move(facets));
+  install_surface(m, std::move(points), std::move(facets), std::move(sources));
 }
 
 void read_off(const std::string& path, MeshData& m) { parse_off(read_file(path), path, m); }

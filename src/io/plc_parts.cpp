@@ -69,7 +69,8 @@ PlcHead read_plc_head(TextReader& r, const MeshData& m) {
 }
 
 void finish_reading_plc(TextReader& r, MeshData& m, NodeList&& points,
-                        std::vector<Facet>&& facets, std::vector<int>&& facet_markers) {
+                        std::vector<Facet>&& facets, std::vector<int>&& facet_markers,
+                        std::vector<long long>&& facet_lines) {
   std::vector<double> holes = read_volume_holes(r);
   std::vector<double> regions = read_regions(r);
   if (points.first_number >= 0) {
@@ -81,6 +82,9 @@ void finish_reading_plc(TextReader& r, MeshData& m, NodeList&& points,
   }
   m.facets = std::move(facets);
   m.facet_markers = std::move(facet_markers);
+  m.facet_sources.file = r.name();
+  m.facet_sources.places = std::move(facet_lines);
+  m.facet_sources.bytes = false;
   m.holes = std::move(holes);
   m.regions = std::move(regions);
 }

@@ -39,10 +39,11 @@ void read_hole_points(TextReader& r, int count, const std::string& entity,
                       std::vector<double>& holes);
 
 // Reads parts 3 and 4, then stores everything into `m` — only once the whole file parsed, so a
-// failed parse changes nothing. Text after the regions is ignored, as TetGen stops reading
+// failed parse changes nothing; `facet_lines` (one per facet) become m.facet_sources. Text after the regions is ignored, as TetGen stops reading
 // there (tetgen's own test files keep TetView script lines at the end).
 void finish_reading_plc(TextReader& r, MeshData& m, NodeList&& points,
-                        std::vector<Facet>&& facets, std::vector<int>&& facet_markers);
+                        std::vector<Facet>&& facets, std::vector<int>&& facet_markers,
+                        std::vector<long long>&& facet_lines);
 
 // Reads a .poly/.smesh file, first loading the .node beside it when part 1 is empty.
 void read_plc_file(const std::string& path, MeshData& m,

@@ -351,12 +351,15 @@ void parse_ply(std::string_view text, const std::string& name, MeshData& m) {
   // Elements may come in any order, so indices are checked once all vertices are known.
   std::size_t num_points = points.size() / 3;
   std::vector<Facet> facets(faces.size());
-  for (std::size_t i = 0; i < faces.size(); ++i)
+  FacetSources sources{name, std::vector<long long>(faces.size()), !body.ascii()};
+  for (std::size_t i = 0; i < faces.size(); ++i) {
     facets[i].polygons.push_back(make_polygon(faces[i].corners, num_points, 0, [&] {
       return body.where_at(faces[i].position) + ": face " + std::to_string(i);
     }));
+    sources.places[i] = static_cast<long long>(faces[i].position);
+  }
 
-  install_surface(m, std::move(points), std::move(facets));
+  install_surface(m, std::move(points), std::move(facets), std::move(sources));
 }
 
 void read_ply(const std::string& path, MeshData& m) { parse_ply(read_file(path), path, m); }

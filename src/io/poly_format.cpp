@@ -36,10 +36,13 @@ void parse_poly(std::string_view text, const std::string& name, MeshData& m) {
 
   std::vector<Facet> facets;
   std::vector<int> markers;
+  std::vector<long long> lines;  // of each facet's first record
+  lines.reserve(facets.capacity());
   facets.reserve(detail::bounded_count(static_cast<std::size_t>(num_facets), r, 6));
   for (int f = 0; f < num_facets; ++f) {
     std::string facet_name = "facet " + std::to_string(f + 1);
     if (!r.next_record()) r.fail("unexpected end of file: expected " + facet_name);
+    lines.push_back(r.line());
     int num_polygons = detail::take_count(r, "polygon count");
     int num_holes = r.at_record_end() ? 0 : detail::take_count(r, "facet hole count");
     int marker = r.at_record_end() ? 0 : r.take_int("facet boundary marker");
@@ -56,7 +59,8 @@ void parse_poly(std::string_view text, const std::string& name, MeshData& m) {
     if (has_markers) markers.push_back(marker);
   }
 
-  detail::finish_reading_plc(r, m, std::move(head.points), std::move(facets), std::move(markers));
+  detail::finish_reading_plc(r, m, std::move(head.points), std::move(facets), std::move(markers),
+                             std::move(lines));
 }
 
 void read_poly(const std::string& path, MeshData& m) {

@@ -18,10 +18,13 @@ void parse_smesh(std::string_view text, const std::string& name, MeshData& m) {
 
   std::vector<Facet> facets;
   std::vector<int> markers;
+  std::vector<long long> lines;  // of each facet's first record
+  lines.reserve(facets.capacity());
   facets.reserve(detail::bounded_count(static_cast<std::size_t>(num_facets), r, 4));
   for (int f = 0; f < num_facets; ++f) {
     std::string facet_name = "facet " + std::to_string(f + 1);
     if (!r.next_record()) r.fail("unexpected end of file: expected " + facet_name);
+    lines.push_back(r.line());
     int corners = detail::take_count(r, "facet corner count");
     if (corners < 1) r.fail(facet_name + " has no corners (at least 1 is needed)");
     std::vector<int> polygon;
@@ -39,7 +42,8 @@ void parse_smesh(std::string_view text, const std::string& name, MeshData& m) {
     facets.push_back(std::move(facet));
   }
 
-  detail::finish_reading_plc(r, m, std::move(head.points), std::move(facets), std::move(markers));
+  detail::finish_reading_plc(r, m, std::move(head.points), std::move(facets), std::move(markers),
+                             std::move(lines));
 }
 
 void read_smesh(const std::string& path, MeshData& m) {

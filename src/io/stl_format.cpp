@@ -64,8 +64,8 @@ class PointMerger {
   std::vector<double> points_;
 };
 
-void store(MeshData& m, PointMerger& merger, std::vector<Facet> facets) {
-  install_surface(m, merger.take_points(), std::move(facets));
+void store(MeshData& m, PointMerger& merger, std::vector<Facet> facets, FacetSources sources) {
+  install_surface(m, merger.take_points(), std::move(facets), std::move(sources));
 }
 
 // One triangle facet; a triangle whose corners merged into fewer than 3 points is an error.
@@ -117,6 +117,8 @@ void parse_binary(std::string_view text, const std::string& name, MeshData& m) {
   PointMerger merger;
   std::vector<Facet> facets;
   facets.reserve(n);  // the size test above proved the file holds n triangles
+  FacetSources sources{name, {}, true};
+  sources.places.reserve(n);
   merger.expect_triangles(n);
   std::vector<long long> corners(3);
   for (std::uint64_t t = 0; t < n; ++t) {
@@ -135,8 +137,9 @@ void parse_binary(std::string_view text, const std::string& name, MeshData& m) {
     facets.push_back(triangle_facet(corners, merger.size(), [&] {
       return name + ": byte " + std::to_string(start) + ": triangle " + std::to_string(t);
     }));
+    sources.places.push_back(static_cast<long long>(start));
   }
-  store(m, merger, std::move(facets));
+  store(m, merger, std::move(facets), std::move(sources));
 }
 
 bool keyword_is(std::string_view token, std::string_view keyword) {
@@ -156,6 +159,7 @@ void parse_ascii(std::string_view text, const std::string& name, MeshData& m) {
   TextReader r(text, name);
   PointMerger merger;
   std::vector<Facet> facets;
+  FacetSources sources{name, {}, false};
   std::vector<long long> corners(3);
   if (!r.next_record()) r.fail("empty file; expected 'solid'");
   for (;;) {
@@ -187,11 +191,12 @@ void parse_ascii(std::string_view text, const std::string& name, MeshData& m) {
       facets.push_back(triangle_facet(corners, merger.size(), [&] {
         return name + ":" + std::to_string(line) + ": facet " + std::to_string(facets.size());
       }));
+      sources.places.push_back(line);
     }
     // A missing final 'endsolid' is tolerated; another solid may follow an 'endsolid'.
     if (!ended || !r.next_record() || r.at_end()) break;
   }
-  store(m, merger, std::move(facets));
+  store(m, merger, std::move(facets), std::move(sources));
 }
 
 }  // namespace

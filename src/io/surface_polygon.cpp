@@ -41,7 +41,8 @@ std::vector<int> make_polygon(const std::vector<long long>& corners, std::size_t
   return polygon;
 }
 
-void install_surface(MeshData& m, std::vector<double>&& points, std::vector<Facet>&& facets) {
+void install_surface(MeshData& m, std::vector<double>&& points, std::vector<Facet>&& facets,
+                     FacetSources&& sources) {
   m.first_number = 0;
   m.points = std::move(points);
   m.num_point_attributes = 0;
@@ -49,6 +50,7 @@ void install_surface(MeshData& m, std::vector<double>&& points, std::vector<Face
   m.point_markers.clear();
   m.facets = std::move(facets);
   m.facet_markers.clear();
+  m.facet_sources = std::move(sources);
 }
 
 }  // namespace tetmesh::io

@@ -27,7 +27,9 @@ int checked_vertex(long long corner, std::size_t num_points, int first_number,
                    const DescribeItem& describe);
 
 // Replaces the points and facets of `m` with a surface read from a file numbered from 0 that has
-// no point attributes, point markers or facet markers (OFF, PLY, STL).
-void install_surface(MeshData& m, std::vector<double>&& points, std::vector<Facet>&& facets);
+// no point attributes, point markers or facet markers (OFF, PLY, STL); `sources` says where each
+// facet was read.
+void install_surface(MeshData& m, std::vector<double>&& points, std::vector<Facet>&& facets,
+                     FacetSources&& sources);
 
 }  // namespace tetmesh::io
