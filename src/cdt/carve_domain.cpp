@@ -7,6 +7,7 @@
 
 #include "delaunay/locate.h"
 #include "io/c_number.h"
+#include "plc/plc_text.h"
 #include "predicates/predicates.h"
 #include "tetmesh/error.h"
 
@@ -84,6 +85,8 @@ TetId locate_off_facets(const CdtMesh& mesh, const plc::Plc& plc,
                     io::c_number(p[2], 'f', 6) + ") lies on facet " +
                     std::to_string(plc.facets[static_cast<std::size_t>(facet)].input_facet +
                                    plc.first_number) +
+                    plc::facet_place_note(plc.sources,
+                                          plc.facets[static_cast<std::size_t>(facet)].input_facet) +
                     ", so it does not tell which side it means; move it off the facet");
   return t;
 }

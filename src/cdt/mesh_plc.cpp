@@ -20,6 +20,7 @@
 #include "plc/loose_points.h"
 #include "plc/merge_coplanar.h"
 #include "plc/plc.h"
+#include "plc/plc_text.h"
 #include "tetmesh/error.h"
 
 namespace tetmesh::cdt {
@@ -31,8 +32,10 @@ double seconds_since(Clock::time_point t) {
   return std::chrono::duration<double>(Clock::now() - t).count();
 }
 
+// "7", or "7 (bar.off:16)" when the facet's place in the file is known.
 std::string facet_name(const plc::Plc& plc, int facet) {
-  return std::to_string(plc.facets[static_cast<std::size_t>(facet)].input_facet + plc.first_number);
+  const int input = plc.facets[static_cast<std::size_t>(facet)].input_facet;
+  return std::to_string(input + plc.first_number) + plc::facet_place_note(plc.sources, input);
 }
 
 // Refuses a self-intersecting PLC up front, naming the first pairs of facets (each pair once;

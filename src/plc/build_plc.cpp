@@ -40,18 +40,20 @@ Plc build_plc(const MeshData& in, const Options& options) {
   plc.duplicate_points = merged.duplicates;
   plc.holes = in.holes;
   plc.regions = in.regions;
+  plc.sources = in.facet_sources;
 
   for (std::size_t fi = 0; fi < in.facets.size(); ++fi) {
     const int f = static_cast<int>(fi);
     const Facet& input = in.facets[fi];
-    if (input.polygons.empty())
-      throw Error(ErrorKind::Input, facet_name(f, first) + " has no polygons");
+    // Messages about this facet: "bar.poly:23: facet 5 ..." (only built on failure).
+    auto named = [&] { return facet_lead(plc.sources, f) + facet_name(f, first); };
+    if (input.polygons.empty()) throw Error(ErrorKind::Input, named() + " has no polygons");
     PlcFacet facet;
     facet.input_facet = f;
     facet.marker = fi < in.facet_markers.size() ? in.facet_markers[fi] : 0;
     facet.holes = input.holes;
     for (std::size_t p = 0; p < input.polygons.size(); ++p) {
-      PolygonRef ref{f, static_cast<int>(p), first};
+      PolygonRef ref{f, static_cast<int>(p), first, &plc.sources};
       facet.polygons.push_back(polygon_vertices(input.polygons[p], merged, ref));
       check_polygon_area(plc.points, facet.polygons.back(), ref);
     }
@@ -64,8 +66,7 @@ Plc build_plc(const MeshData& in, const Options& options) {
     vertices.erase(std::remove(vertices.begin() + 1, vertices.end(), vertices[0]), vertices.end());
     FacetPlane plane;
     if (!find_facet_plane(plc.points, vertices, plane))
-      throw Error(ErrorKind::Input,
-                  facet_name(f, first) + " spans no plane: its points are collinear");
+      throw Error(ErrorKind::Input, named() + " spans no plane: its points are collinear");
     facet.plane = plane.plane;
     facet.drop_axis = plane.drop_axis;
 
@@ -74,7 +75,7 @@ Plc build_plc(const MeshData& in, const Options& options) {
     if (!flat.exact) {
       std::string point = std::to_string(merged.input_of_vertex[flat.worst_vertex] + first);
       if (!(flat.worst_ratio <= options.tolerance))
-        throw Error(ErrorKind::Input, facet_name(f, first) + " is not planar: point " + point +
+        throw Error(ErrorKind::Input, named() + " is not planar: point " + point +
                                           " is off the plane of points " +
                                           point_list(plane.plane, merged, first) +
                                           " (relative distance " + short_number(flat.worst_ratio) +
@@ -84,7 +85,7 @@ Plc build_plc(const MeshData& in, const Options& options) {
     }
     for (std::size_t p = 0; p < facet.polygons.size(); ++p)
       check_polygon_simple(plc.points, facet.polygons[p], facet.drop_axis, merged,
-                           PolygonRef{f, static_cast<int>(p), first});
+                           PolygonRef{f, static_cast<int>(p), first, &plc.sources});
     if (flat.exact)
       plc.facets.push_back(std::move(facet));
     else

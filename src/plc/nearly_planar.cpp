@@ -93,7 +93,8 @@ std::vector<std::array<int, 3>> triangulate_together(const Plc& plc, const PlcFa
 void replace_by_triangles(const Plc& plc, const PlcFacet& facet, const MergedPoints& merged,
                           const std::string& why, std::vector<PlcFacet>& out) {
   const std::string lead =
-      facet_name(facet.input_facet, plc.first_number) + " is only nearly planar (" + why + ")";
+      facet_lead(plc.sources, facet.input_facet) + facet_name(facet.input_facet, plc.first_number) +
+      " is only nearly planar (" + why + ")";
   auto refuse = [&](const std::string& what) {
     throw Error(ErrorKind::Input, lead + " and cannot be cut into triangles: " + what +
                                       "; make it exactly planar");
@@ -142,6 +143,8 @@ MeshData with_cut_facets(const MeshData& in, const Plc& plc) {
     }
     out.facets.push_back(std::move(triangle));
     if (!in.facet_markers.empty()) out.facet_markers.push_back(in.facet_markers[slot]);
+    if (in.facet_sources.places.size() == in.facets.size())
+      out.facet_sources.places.push_back(in.facet_sources.places[slot]);
   }
   return out;
 }

@@ -17,7 +17,8 @@
 //  * segments are the distinct polygon edges (a < b), sorted; each lists the facets it bounds
 //    or lies in.
 // Throws Error{Input} (malformed: bad index, degenerate polygon, not planar within -T), naming
-// the facet (numbered as in the file, from first_number) and the point.
+// the facet (numbered as in the file, from first_number) and the point, led by the facet's
+// "file:line: " when MeshData::facet_sources knows it.
 #pragma once
 
 #include <array>
@@ -57,6 +58,7 @@ struct Plc {
   std::vector<Segment> segments;
   std::vector<double> holes;    // volume hole points, 3 each (MeshData::holes)
   std::vector<double> regions;  // 5 each (MeshData::regions)
+  FacetSources sources;         // where each input facet was read, for messages (may be empty)
 
   std::size_t num_vertices() const { return points.size() / 3; }
   const double* point(int v) const { return points.data() + 3 * static_cast<std::size_t>(v); }

@@ -14,6 +14,16 @@ std::string polygon_name(int facet, int polygon, int first_number) {
   return facet_name(facet, first_number) + " polygon " + std::to_string(polygon + first_number);
 }
 
+std::string facet_lead(const FacetSources& sources, int facet) {
+  std::string place = facet < 0 ? "" : sources.place(static_cast<std::size_t>(facet));
+  return place.empty() ? place : place + ": ";
+}
+
+std::string facet_place_note(const FacetSources& sources, int facet) {
+  std::string place = facet < 0 ? "" : sources.place(static_cast<std::size_t>(facet));
+  return place.empty() ? place : " (" + place + ")";
+}
+
 std::string short_number(double x) {
   if (x == 0) return "0";
   std::string text = io::c_number(x, 'e', 1);  // "3.2e-03", "1.0e-08", in any locale

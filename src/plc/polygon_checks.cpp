@@ -13,7 +13,9 @@ namespace tetmesh::plc {
 namespace {
 
 [[noreturn]] void refuse(const PolygonRef& ref, const std::string& what) {
-  throw Error(ErrorKind::Input, polygon_name(ref.facet, ref.polygon, ref.first_number) + what);
+  const std::string lead = ref.sources ? facet_lead(*ref.sources, ref.facet) : "";
+  throw Error(ErrorKind::Input,
+              lead + polygon_name(ref.facet, ref.polygon, ref.first_number) + what);
 }
 
 std::string point_number(int input, const PolygonRef& ref) {

@@ -5,11 +5,13 @@
 #include <vector>
 
 #include "plc/merge_points.h"
+#include "tetmesh/mesh_data.h"
 
 namespace tetmesh::plc {
 
 struct PolygonRef {
   int facet = 0, polygon = 0, first_number = 0;
+  const FacetSources* sources = nullptr;  // where the facet was read (messages), or none
 };
 
 // The polygon's corners as merged vertex ids. Refuses an index out of range, a corner given

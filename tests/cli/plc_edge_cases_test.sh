@@ -24,7 +24,16 @@ expect_out "checked as the triangles they were cut into: facets 6;" "-pCC names 
 grep -qE "^PASS +volume .*exact comparison" <<<"$out" || fail "-pCC: exact volume not compared"
 run "$TETMESH" -pQT1e-10 "$WORK/np.poly"
 expect_rc 3 "-pT1e-10: the facet is beyond the tolerance"
-expect_err "facet 6 is not planar: point 11 is off the plane of points 5 7 6" "-pT1e-10 names the facet"
+# The message leads with the facet's line (its header, line 33 of the file).
+expect_err "$WORK/np.poly:33: facet 6 is not planar: point 11 is off the plane of points 5 7 6" \
+  "-pT1e-10 names the facet and its line"
+
+# An .off box whose top face (line 12, facet 1 from 0) has a corner 1e-3 off: refused at its line.
+printf '%s\n' OFF "8 6 0" "0 0 0" "1 0 0" "1 1 0" "0 1 0" "0 0 1" "1 0 1" "1 1 1" "0 1 1.001" \
+  "4 0 3 2 1" "4 4 5 6 7" "4 0 1 5 4" "4 1 2 6 5" "4 2 3 7 6" "4 3 0 4 7" >"$WORK/lifted.off"
+run "$TETMESH" -pQ "$WORK/lifted.off"
+expect_rc 3 "-p non-planar .off face"
+expect_err "$WORK/lifted.off:12: facet 1 is not planar: point " "-p .off names the face's line"
 
 cp "$SRC/corpora/regressions/split-point-rounds-onto-loose-vertex.poly" "$WORK/r.poly"
 run "$TETMESH" -pCCQ "$WORK/r.poly"

@@ -180,7 +180,12 @@ done
 run "$TETMESH" -p "$WORK/two.poly"
 expect_rc 4 "intersecting cubes"
 expect_err "intersects itself" "intersecting cubes"
-grep -qE 'facets [0-9]+ and [0-9]+' <<<"$err" || fail "intersecting cubes: facets not named"
+# Each facet named with its line: facet f's header is line 17 + 2f of two.poly.
+pairs=$(grep -oE 'facets [0-9]+ \([^)]*two\.poly:[0-9]+\) and [0-9]+ \([^)]*two\.poly:[0-9]+\)' \
+  <<<"$err" | sed -E 's/[^0-9]*([0-9]+) \([^)]*:([0-9]+)\) and ([0-9]+) \([^)]*:([0-9]+)\)/\1 \2 \3 \4/' || true)
+[ -n "$pairs" ] || fail "intersecting cubes: facets not named with their lines"
+awk '$2 != 17 + 2 * $1 || $4 != 17 + 2 * $3 { bad = 1 } END { exit bad }' <<<"$pairs" ||
+  fail "intersecting cubes: wrong facet lines in '$err'"
 for ext in node ele face; do expect_no_file "$WORK/two.1.$ext" "intersecting cubes"; done
 
 # The manual's cube without its left facet: an open surface.

@@ -62,6 +62,18 @@ TEST(HoleOnFacet, RegionPointOnTheInternalFacetIsRefused) {
   EXPECT_NE(what.find("lies on facet"), std::string::npos) << what;
 }
 
+TEST(HoleOnFacet, TheFacetIsNamedWithItsPlaceInTheFile) {
+  MeshData in = stacked_cubes();
+  in.facet_sources.file = "s.poly";
+  for (std::size_t f = 0; f < in.facets.size(); ++f)
+    in.facet_sources.places.push_back(20 + 2 * static_cast<long long>(f));
+  in.holes = {0.5, 0.5, 2.0};  // on the top facet, the third one
+  const std::string what = refusal(in, "pQ");
+  EXPECT_NE(what.find("lies on facet " + std::to_string(2 + in.first_number) + " (s.poly:24), "),
+            std::string::npos)
+      << what;
+}
+
 TEST(HoleOnFacet, PointsJustOffTheFacetWork) {
   MeshData in = stacked_cubes();
   const double z = std::nextafter(1.0, 2.0);  // one ulp above the internal facet
