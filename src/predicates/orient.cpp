@@ -9,6 +9,15 @@
 #include "predicates/predicates.h"
 
 namespace tetmesh::predicates {
+namespace {
+
+bool same_point(const double* p, const double* q, int dims) {
+  for (int k = 0; k < dims; ++k)
+    if (p[k] != q[k]) return false;
+  return true;
+}
+
+}  // namespace
 
 double orient2d_exact_general(const double* a, const double* b, const double* c) {
   const double* points[3] = {a, b, c};
@@ -16,9 +25,11 @@ double orient2d_exact_general(const double* a, const double* b, const double* c)
 }
 
 double orient2d_exact(const double* a, const double* b, const double* c) {
-  // Three points on a line x = const or y = const: exactly 0, as the evaluation would say.
+  // Three points on a line x = const or y = const, or two of them the same point: exactly 0,
+  // as the evaluation would say.
   for (int k = 0; k < 2; ++k)
     if (a[k] == c[k] && b[k] == c[k]) return 0.0;
+  if (same_point(a, b, 2) || same_point(a, c, 2) || same_point(b, c, 2)) return 0.0;
   double value;
   if (orient2d_exact_unscaled(a, b, c, value)) return value;
   return orient2d_exact_general(a, b, c);
@@ -52,6 +63,10 @@ double orient3d_exact(const double* a, const double* b, const double* c, const d
   // evaluation would say, without it.
   for (int k = 0; k < 3; ++k)
     if (a[k] == d[k] && b[k] == d[k] && c[k] == d[k]) return 0.0;
+  // Two of them the same point (a facet's plane corners tested against the plane): 0 too.
+  if (same_point(d, a, 3) || same_point(d, b, 3) || same_point(d, c, 3) || same_point(a, b, 3) ||
+      same_point(a, c, 3) || same_point(b, c, 3))
+    return 0.0;
   double value;
   if (orient3d_exact_unscaled(a, b, c, d, value)) return value;
   return orient3d_exact_general(a, b, c, d);

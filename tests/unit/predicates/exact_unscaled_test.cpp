@@ -133,7 +133,7 @@ TEST(ExactUnscaled, DeclinesWhatNeedsScalingAndTheExactStagesStillAgree) {
   EXPECT_TRUE(same_double(insphere_exact(a, b, e, f, g), insphere_exact_general(a, b, e, f, g)));
 }
 
-TEST(ExactUnscaled, AxisPlanesAreExactZerosLikeTheGeneralEvaluation) {
+TEST(ExactUnscaled, AxisPlanesAndRepeatedPointsAreExactZerosLikeTheGeneralEvaluation) {
   std::mt19937_64 rng(11);
   std::uniform_real_distribution<double> u(-2, 2);
   for (int i = 0; i < 3000; ++i) {
@@ -143,6 +143,18 @@ TEST(ExactUnscaled, AxisPlanesAreExactZerosLikeTheGeneralEvaluation) {
     const int k = i % 3;
     for (auto& q : p) q[k] = i % 2 ? -0.0 : p[0][k];  // a plane x_k = const (-0 and 0 too)
     if (i % 4 == 1) p[2][k] = 0.0;  // +0 among -0
+    EXPECT_TRUE(same_double(orient3d_exact(p[0], p[1], p[2], p[3]),
+                            orient3d_exact_general(p[0], p[1], p[2], p[3])));
+    EXPECT_TRUE(same_double(orient2d_exact(p[0], p[1], p[2]), orient2d_exact_general(p[0], p[1], p[2])));
+    if (HasFailure()) break;
+  }
+  for (int i = 0; i < 3000; ++i) {  // two of the points the same
+    double p[4][3];
+    for (auto& q : p)
+      for (double& x : q) x = u(rng);
+    const int from = i % 4, to = (i / 4) % 4;
+    for (int k = 0; k < 3; ++k) p[to][k] = p[from][k];
+    if (i % 7 == 0) p[to][1] = -0.0, p[from][1] = 0.0;  // -0 and +0 are the same coordinate
     EXPECT_TRUE(same_double(orient3d_exact(p[0], p[1], p[2], p[3]),
                             orient3d_exact_general(p[0], p[1], p[2], p[3])));
     EXPECT_TRUE(same_double(orient2d_exact(p[0], p[1], p[2]), orient2d_exact_general(p[0], p[1], p[2])));
