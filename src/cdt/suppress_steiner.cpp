@@ -5,6 +5,7 @@
 
 #include "cdt/remove_boundary_vertex.h"
 #include "io/c_number.h"
+#include "plc/plc_text.h"
 #include "tetmesh/error.h"
 
 namespace tetmesh::cdt {
@@ -112,8 +113,9 @@ SuppressStats suppress_boundary_steiner(CdtMesh& mesh, const plc::Plc& plc, Reco
     const plc::Segment& s = plc.segments[static_cast<std::size_t>(mesh.owner(culprit))];
     where = "segment " + point_name(s.a) + "-" + point_name(s.b);
   } else {
-    where = "facet " + std::to_string(plc.facets[static_cast<std::size_t>(mesh.owner(culprit))].input_facet +
-                                      plc.first_number);
+    const int input = plc.facets[static_cast<std::size_t>(mesh.owner(culprit))].input_facet;
+    where = "facet " + std::to_string(input + plc.first_number) +
+            plc::facet_place_note(plc.sources, input);
   }
   throw Error(ErrorKind::Infeasible,
               std::string(level >= 2 ? "-YY" : "-Y") + ": " + std::to_string(todo.size()) +
