@@ -3,7 +3,10 @@
 // Infeasible, or return a mesh passing the checks of tests/unit/cdt/plc_properties.h (exact
 // self-check, positive tets, volume = enclosed volume when the facets bound one closed surface,
 // boundary faces on facets, output faces on their facets' planes and covering their areas).
-// Anything else aborts, so the fuzzer keeps the input.
+// With -Y, no output face on the domain's boundary (a face of one tet) may have a Steiner point
+// as a corner; with -YY, no face with a facet marker; the one refusal -Y may add is Infeasible
+// naming a point that "cannot be kept off the boundary". Anything else aborts, so the fuzzer
+// keeps the input.
 //
 // An input whose first byte is below 0x80 (any text file: .poly or .smesh from tests/data and
 // corpora/, which tools/fuzz uses as seeds) is read as .poly text, or as .smesh when it is not a
@@ -13,11 +16,15 @@
 //                stacked cubes with an internal facet) with its vertices moved on the grid;
 //   bit 1     switches "pQAS400" instead of "pQS400"   bit 2  add a volume hole point
 //   bit 3     add region points                bit 5  quarter grid (step 1/4) instead of 1/2
+//   bit 4     add "Y" to the switches ("YY" together with bit 6)
 //   bit 6     add isolated points and segments inside facets (exactly on their planes)
 #include <cstddef>
 #include <cstdint>
 #include <cstdio>
+#include <algorithm>
+#include <array>
 #include <cstdlib>
+#include <map>
 #include <exception>
 #include <string>
 #include <string_view>
@@ -206,9 +213,42 @@ void add_facet_extras(Bytes& b, MeshData& m) {
   }
 }
 
+// Output faces with a Steiner point (an output point past the input ones) as a corner: those on
+// the domain's boundary (level 1, -Y: a face of one tet) or those with a facet marker (level 2).
+std::size_t faces_with_steiner_corners(const MeshData& in, const MeshData& out, int level) {
+  std::map<std::array<int, 3>, int> uses;
+  for (std::size_t t = 0; t < out.num_tets(); ++t)
+    for (int skip = 0; skip < 4; ++skip) {
+      std::array<int, 3> f{};
+      std::size_t k = 0;
+      for (int c = 0; c < 4; ++c)
+        if (c != skip) f[k++] = out.tets[4 * t + static_cast<std::size_t>(c)];
+      std::sort(f.begin(), f.end());
+      ++uses[f];
+    }
+  const int inputs = static_cast<int>(in.num_points());
+  std::size_t found = 0;
+  for (std::size_t i = 0; i < out.num_trifaces(); ++i) {
+    std::array<int, 3> f{out.trifaces[3 * i], out.trifaces[3 * i + 1], out.trifaces[3 * i + 2]};
+    std::sort(f.begin(), f.end());
+    const bool protected_face =
+        level == 1 ? uses[f] == 1 : i < out.triface_markers.size() && out.triface_markers[i] != 0;
+    if (protected_face && f[2] >= inputs) ++found;
+  }
+  return found;
+}
+
 void volume_point(Bytes& b, double step, std::vector<double>& to) {
   for (int k = 0; k < 3; ++k) to.push_back((b.next() % 33) * step / 2);
 }
+
+// How often -Y/-YY was asked for and refused, printed when the fuzzer exits.
+struct YTally {
+  std::size_t runs = 0, refused = 0;
+  ~YTally() {
+    if (runs > 0) std::fprintf(stderr, "fuzz_plc: -Y/-YY runs %zu, refused %zu\n", runs, refused);
+  }
+} y_tally;
 
 }  // namespace
 
@@ -256,12 +296,20 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   // -S caps recovery so that a PLC needing thousands of Steiner points (conforming recovery on
   // sharp dihedral angles, corpora/regressions/twisted-prism-steiner-blowup) ends in a budget
   // error instead of a libFuzzer timeout; the budget path itself is then fuzzed too.
-  const char* switches = (flags & 2u) ? "pQAS400" : "pQS400";
+  const int keep_level = (flags & 16u) ? ((flags & 64u) ? 2 : 1) : 0;
+  std::string switches = (flags & 2u) ? "pQAS400" : "pQS400";
+  switches += std::string(static_cast<std::size_t>(keep_level), 'Y');
+  if (keep_level > 0) ++y_tally.runs;
   MeshData out;
   try {
     out = tetmesh::tetrahedralize(switches, in);
   } catch (const tetmesh::Error& e) {
-    if (e.kind() == tetmesh::ErrorKind::Input || e.kind() == tetmesh::ErrorKind::Infeasible) return 0;
+    if (e.kind() == tetmesh::ErrorKind::Input || e.kind() == tetmesh::ErrorKind::Infeasible) {
+      if (keep_level > 0 && std::string_view(e.what()).find("cannot be kept off the boundary") !=
+                                std::string_view::npos)
+        ++y_tally.refused;
+      return 0;
+    }
     fail(std::string("Error of kind ") + tetmesh::to_string(e.kind()) + ": " + e.what(), in);
   } catch (const std::exception& e) {
     fail(std::string("unexpected exception: ") + e.what(), in);
@@ -283,6 +331,12 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   if ((flags & 2u) && out.tet_attributes.size() != out.num_tets())
     problems.push_back("-A: " + std::to_string(out.tet_attributes.size()) + " attributes for " +
                        std::to_string(out.num_tets()) + " tets");
+  if (keep_level > 0) {
+    const std::size_t bad = faces_with_steiner_corners(in, out, keep_level);
+    if (bad > 0)
+      problems.push_back(std::string(keep_level == 1 ? "-Y: " : "-YY: ") + std::to_string(bad) +
+                         " protected faces with a Steiner corner");
+  }
   if (!problems.empty()) {
     std::string all;
     for (const auto& p : problems) all += p + "; ";
