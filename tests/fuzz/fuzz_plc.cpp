@@ -242,11 +242,13 @@ void volume_point(Bytes& b, double step, std::vector<double>& to) {
   for (int k = 0; k < 3; ++k) to.push_back((b.next() % 33) * step / 2);
 }
 
-// How often -Y/-YY was asked for and refused, printed when the fuzzer exits.
+// How often -Y/-YY was asked for, meshed and refused, printed when the fuzzer exits.
 struct YTally {
-  std::size_t runs = 0, refused = 0;
+  std::size_t runs = 0, meshed = 0, refused = 0;
   ~YTally() {
-    if (runs > 0) std::fprintf(stderr, "fuzz_plc: -Y/-YY runs %zu, refused %zu\n", runs, refused);
+    if (runs > 0)
+      std::fprintf(stderr, "fuzz_plc: -Y/-YY runs %zu, meshed %zu, refused (cannot be kept off) %zu\n",
+                   runs, meshed, refused);
   }
 } y_tally;
 
@@ -332,6 +334,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     problems.push_back("-A: " + std::to_string(out.tet_attributes.size()) + " attributes for " +
                        std::to_string(out.num_tets()) + " tets");
   if (keep_level > 0) {
+    ++y_tally.meshed;
     const std::size_t bad = faces_with_steiner_corners(in, out, keep_level);
     if (bad > 0)
       problems.push_back(std::string(keep_level == 1 ? "-Y: " : "-YY: ") + std::to_string(bad) +
