@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <string>
 
 #include "cdt/carve_domain.h"
@@ -118,7 +119,9 @@ std::string offset_text(double offset, const plc::Plc& plc) {
 
 // -Y: eight far corners around the PLC, so that no PLC face is on the convex hull and every
 // Steiner point -Y takes out again has tets on both sides (suppress_steiner.h). They lie
-// outside the domain, so no output tet uses them.
+// outside the domain, so no output tet uses them. The margin (1000 times the PLC's size) is cut
+// so that the corners, and their differences with every point, stay finite: at 1e306 the far
+// corners were infinite (flat tets, an Internal error).
 void enclose_in_box(CdtMesh& mesh) {
   double lo[3], hi[3];
   for (int k = 0; k < 3; ++k) lo[k] = hi[k] = mesh.point(0)[k];
@@ -129,9 +132,19 @@ void enclose_in_box(CdtMesh& mesh) {
     }
   double size = 0;
   for (int k = 0; k < 3; ++k) size = std::max(size, hi[k] - lo[k]);
+  const double limit = std::numeric_limits<double>::max() / 4;
+  double margin = 1000 * size;
+  for (int k = 0; k < 3; ++k) margin = std::min({margin, limit - hi[k], lo[k] + limit});
+  if (!(margin >= size))
+    throw Error(ErrorKind::Input,
+                "-Y: the PLC's coordinates (up to " +
+                    io::c_number(std::max({std::fabs(lo[0]), std::fabs(lo[1]), std::fabs(lo[2]),
+                                           std::fabs(hi[0]), std::fabs(hi[1]), std::fabs(hi[2])}),
+                                 'g', 3) +
+                    ") leave no room in the double range for the box -Y encloses it in");
   for (int corner = 0; corner < 8; ++corner) {
     double xyz[3];
-    for (int k = 0; k < 3; ++k) xyz[k] = (corner >> k & 1) ? hi[k] + 1000 * size : lo[k] - 1000 * size;
+    for (int k = 0; k < 3; ++k) xyz[k] = (corner >> k & 1) ? hi[k] + margin : lo[k] - margin;
     const VertexId v = mesh.add_point(xyz, PointKind::InVolume, -1);
     if (mesh.insert_vertex(v) != InsertStatus::Inserted)
       throw Error(ErrorKind::Internal, "-Y: a corner of the enclosing box could not be inserted");

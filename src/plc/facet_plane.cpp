@@ -41,7 +41,8 @@ bool find_facet_plane(const std::vector<double>& points, const std::vector<int>&
     double area = std::fabs(n[0]) + std::fabs(n[1]) + std::fabs(n[2]);
     if (area > best) best = area, c = v;
   }
-  int axis = projection_axis(pa, pb, at(points, c));
+  // c stays -1 when every area is NaN (coordinate differences past the double range).
+  int axis = c >= 0 ? projection_axis(pa, pb, at(points, c)) : -1;
   for (std::size_t i = 0; axis < 0 && i < vertices.size(); ++i) {
     c = vertices[i];
     axis = projection_axis(pa, pb, at(points, c));

@@ -6,6 +6,7 @@
 // of these families do put Steiner points on those facets, so the removal is exercised.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <set>
 #include <string>
 #include <vector>
@@ -111,6 +112,47 @@ TEST(KeepBoundary, MinusYYKeepsEveryFacetFreeOfSteinerPoints) {
               tally.cases, tally.plain_with_steiner, tally.refused);
   EXPECT_GE(tally.plain_with_steiner, 10u) << "too few cases exercise the removal";
   EXPECT_EQ(tally.refused, 0u);
+}
+
+// -Y's enclosing box lies 1000 PLC sizes out; for coordinates near the end of the double range
+// it is brought closer so its corners stay finite (at 1e306 they were infinite: flat tets),
+// and where no room is left at all -Y is refused as an Input error naming the coordinates.
+PlcCase box_at(double lo, double hi) {
+  PlcBuilder b;
+  const double l[3] = {lo, lo, lo}, h[3] = {hi, hi, hi};
+  box_facets(b, l, h);
+  PlcCase c;
+  c.in = b.mesh();
+  c.expected = b.expected();
+  c.expected.volume = static_cast<long double>(hi - lo) * (hi - lo) * (hi - lo);
+  return c;
+}
+
+TEST(KeepBoundary, HugeCoordinatesKeepTheEnclosingBoxFinite) {
+  for (double scale : {1e305, 1e306}) {
+    const PlcCase c = box_at(scale, 3 * scale);
+    for (const char* s : {"pQY", "pQYY"}) {
+      const MeshData out = tetrahedralize(s, c.in);
+      const std::vector<std::string> problems = check_plc_mesh(c.in, out, c.expected);
+      EXPECT_TRUE(problems.empty()) << s << " at " << scale << ": " << (problems.empty() ? "" : problems[0]);
+      for (double x : out.points) EXPECT_TRUE(std::isfinite(x)) << s << " at " << scale;
+    }
+  }
+  const PlcCase far = box_at(-1.5e308, 1.5e308);
+  // Its facets' normals overflow to NaN: plc::find_facet_plane read before the points (ASan).
+  try {
+    const MeshData out = tetrahedralize("pQ", far.in);
+    EXPECT_TRUE(check_plc_mesh(far.in, out, far.expected).empty());
+  } catch (const Error& e) {
+    EXPECT_EQ(e.kind(), ErrorKind::Input) << e.what();
+  }
+  try {
+    tetrahedralize("pQY", far.in);
+    ADD_FAILURE() << "-Y meshed a box reaching 1.5e308";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.kind(), ErrorKind::Input) << e.what();
+    EXPECT_NE(std::string(e.what()).find("leave no room"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace
