@@ -327,6 +327,9 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   // Grid inputs: Steiner points are rounded, so compare to a relative 1e-9.
   expected.volume_tolerance = 1e-9;
   expected.area_tolerance = 1e-9;
+  // A text seed may have a facet planar only within -T (corpora/plc/nearly-planar-top-with-
+  // hole.poly): its faces then lie up to that far (-T is 1e-8 relative) off the facet's plane.
+  if (text) expected.plane_tolerance = 1e-8;
   // Areas are only all covered when the facets bound the domain (one closed surface).
   const bool areas = expected.volume.has_value();
   std::vector<std::string> problems = tetmesh::test::check_plc_mesh(in, out, expected, areas);
