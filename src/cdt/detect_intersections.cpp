@@ -30,6 +30,19 @@ int facet_number(const plc::Plc& plc, const plc::FacetTriangle& t) {
   return plc.facets[static_cast<std::size_t>(t.facet)].input_facet + plc.first_number;
 }
 
+// " (bar.poly:14, bar.poly:28)": where the two facets were read, after TetGen's line so that
+// its shape still parses; "" when neither is known ("?" for one that is not).
+std::string places_text(const plc::Plc& plc, const plc::FacetTriangle& a,
+                        const plc::FacetTriangle& b) {
+  auto place = [&](const plc::FacetTriangle& t) {
+    return plc.sources.place(
+        static_cast<std::size_t>(plc.facets[static_cast<std::size_t>(t.facet)].input_facet));
+  };
+  const std::string pa = place(a), pb = place(b);
+  if (pa.empty() && pb.empty()) return "";
+  return " (" + (pa.empty() ? "?" : pa) + ", " + (pb.empty() ? "?" : pb) + ")";
+}
+
 }  // namespace
 
 MeshData detect_intersections(const Options& options, const MeshData& in, const LogSink& log) {
@@ -44,7 +57,7 @@ MeshData detect_intersections(const Options& options, const MeshData& in, const 
       const plc::FacetTriangle& a = tris[static_cast<std::size_t>(p.triangle_a)];
       const plc::FacetTriangle& b = tris[static_cast<std::size_t>(p.triangle_b)];
       log("  Facet #" + std::to_string(facet_number(plc, a)) + " intersects facet #" +
-          std::to_string(facet_number(plc, b)) + " at triangles:");
+          std::to_string(facet_number(plc, b)) + " at triangles:" + places_text(plc, a, b));
       log("    " + corners_text(plc, a) + " and " + corners_text(plc, b));
     }
     log("");

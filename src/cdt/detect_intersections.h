@@ -14,8 +14,9 @@ namespace tetmesh::cdt {
 // the input has none). No trifaces means nothing intersects.
 // `log` gets one block per intersecting pair of triangles, facets and corners numbered as in
 // the file (from first_number):
-//     "  Facet #2 intersects facet #9 at triangles:"
+//     "  Facet #2 intersects facet #9 at triangles: (bar.poly:14, bar.poly:28)"
 //     "    (   5,    8,    6) and (   9,   14,   10)"
+// (the places from in.facet_sources, after TetGen's line; left out when unknown),
 // then "!! Found N pairs of faces are intersecting." or "No faces are intersecting.".
 // Throws Error{Input} for what build_plc refuses (bad index, degenerate polygon, not planar).
 MeshData detect_intersections(const Options& options, const MeshData& in, const LogSink& log);

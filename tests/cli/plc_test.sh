@@ -246,8 +246,13 @@ for ext in node ele face; do expect_no_file "$WORK/schoenhardt.1.$ext" "-S0"; do
 run "$TETMESH" -pd "$WORK/two.poly"
 expect_rc 4 "-pd intersecting cubes"
 expect_out "Detecting self-intersecting facets" "-pd"
-pairs=$(grep -cE '^  Facet #[0-9]+ intersects facet #[0-9]+ at triangles:$' <<<"$out" || true)
-[ "$pairs" -gt 0 ] || fail "-pd printed no pair"
+pairs=$(grep -cE '^  Facet #[0-9]+ intersects facet #[0-9]+ at triangles: \([^,]*two\.poly:[0-9]+, [^,]*two\.poly:[0-9]+\)$' <<<"$out" || true)
+[ "$pairs" -gt 0 ] || fail "-pd printed no pair (with both facets' file:line)"
+# The places are the facets' own lines (facet f's header is line 17 + 2f).
+grep -E '^  Facet #' <<<"$out" |
+  sed -E 's/^  Facet #([0-9]+) intersects facet #([0-9]+) at triangles: \([^:]*:([0-9]+), [^:]*:([0-9]+)\)$/\1 \3 \2 \4/' |
+  awk '$2 != 17 + 2 * $1 || $4 != 17 + 2 * $3 { bad = 1 } END { exit bad }' ||
+  fail "-pd: the facets' lines are not theirs"
 [ "$(grep -cE '^    \( *[0-9]+, +[0-9]+, +[0-9]+\) and \( *[0-9]+, +[0-9]+, +[0-9]+\)$' \
   <<<"$out")" -eq "$pairs" ] || fail "-pd: one corner line per pair"
 expect_out "!! Found $pairs pairs of faces are intersecting." "-pd count"

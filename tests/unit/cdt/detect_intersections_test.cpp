@@ -100,6 +100,21 @@ TEST(DetectIntersections, CrossingTrianglesGiveOnePairInFileNumbering) {
   EXPECT_EQ(r.out.num_points(), 6u);
 }
 
+TEST(DetectIntersections, PairLineEndsWithTheFacetsPlacesWhenKnown) {
+  MeshData in = crossing_triangles();
+  in.facet_sources.file = "x.poly";
+  in.facet_sources.places = {12, 14};
+  Detection r = detect(in);
+  EXPECT_EQ(count_lines(r, "  Facet #1 intersects facet #2 at triangles: (x.poly:12, x.poly:14)"),
+            1u);
+  // Binary files give byte offsets; a facet without a place is "?".
+  in.facet_sources.bytes = true;
+  in.facet_sources.places = {84};
+  r = detect(in);
+  EXPECT_EQ(count_lines(r, "  Facet #1 intersects facet #2 at triangles: (x.poly: byte 84, ?)"),
+            1u);
+}
+
 TEST(DetectIntersections, CornerTouchingTheInteriorIsAnIntersection) {
   MeshData in = crossing_triangles();
   // The second triangle now only touches the first with one corner, inside it.
