@@ -188,6 +188,19 @@ MeshData mesh_from_dict(const py::dict& d) {
       m.facets[f].holes = doubles(holes[f], name.c_str(), 3);
     }
   }
+  if (has(d, "facet_sources")) {
+    py::object obj = d["facet_sources"];
+    if (!py::isinstance<py::dict>(obj))
+      throw py::type_error("facet_sources: expected None or a dict with file, places, bytes");
+    py::dict sources = py::reinterpret_borrow<py::dict>(obj);
+    if (has(sources, "file")) m.facet_sources.file = py::str(sources["file"]);
+    if (has(sources, "places")) {
+      py::array a = as_array(sources["places"], "facet_sources places", 0, "iu");
+      auto l = py::array_t<long long, py::array::c_style | py::array::forcecast>::ensure(a);
+      if (a.size() > 0) m.facet_sources.places.assign(l.data(), l.data() + l.size());
+    }
+    if (has(sources, "bytes")) m.facet_sources.bytes = sources["bytes"].cast<bool>();
+  }
   return m;
 }
 
@@ -221,6 +234,15 @@ py::dict mesh_to_dict(MeshData&& m) {
   d["facets"] = facets;
   d["facet_markers"] = moved(std::move(m.facet_markers), -1);
   d["facet_holes"] = any_facet_holes ? py::object(facet_holes) : py::object(py::none());
+  if (m.facet_sources.file.empty()) {
+    d["facet_sources"] = py::none();
+  } else {
+    py::dict sources;
+    sources["file"] = m.facet_sources.file;
+    sources["places"] = moved(std::move(m.facet_sources.places), -1);
+    sources["bytes"] = m.facet_sources.bytes;
+    d["facet_sources"] = sources;
+  }
   return d;
 }
 

@@ -6,7 +6,9 @@
 //   edges (e,2), edge_markers (e,), holes (h,3), regions (r,5) or (r,4),
 //   facets (list of facets, each a list of polygons, each a list of point indices),
 //   triangles (m,k) int (k-gon facets of one polygon each, the fast path for big surfaces),
-//   facet_markers (m,), facet_holes (list, per facet an (h,3) array), first_number (int).
+//   facet_markers (m,), facet_holes (list, per facet an (h,3) array), first_number (int),
+//   facet_sources (None, or {"file": str, "places": (m,) int64, "bytes": bool}: where each
+//   facet was read, MeshData::facet_sources, for messages naming file:line).
 // Missing keys and None values are empty fields. Shapes and dtypes are checked here
 // (ValueError / TypeError naming the field); the contents (indices in range, finite numbers)
 // are the library's to judge, as for any in-memory input.

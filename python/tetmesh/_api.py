@@ -26,7 +26,11 @@ def tetrahedralize(points, facets=None, *, switches="", holes=None, regions=None
                    facet_holes=None, point_markers=None, point_attributes=None, progress=None):
     """Tetrahedralizes points (Delaunay) or a PLC, as `tetmesh -<switches>` would.
 
-    points   (n,3) coordinates.
+    points   (n,3) coordinates, or a Mesh (e.g. read("x.poly")): its points, facets,
+             markers, facet holes, holes, regions, point markers and attributes are the input
+             (arguments given here replace them), with its numbering and facet_sources, so
+             that errors name facets as the file does ("x.poly:23: facet 5 ...") and the
+             result's first_number is the file's, as with the tetmesh program.
     facets   None for a point set; else an (m,3) (or (m,k)) integer array of polygons, or a list
              whose items are polygons (lists of point indices) or lists of polygons
              (multi-polygon facets). Indices are 0-based. Giving facets implies switch p.
@@ -48,6 +52,22 @@ def tetrahedralize(points, facets=None, *, switches="", holes=None, regions=None
     'usage', 'input', 'infeasible', ...), ValueError/TypeError for malformed arrays.
     The GIL is released while meshing, so threads can mesh in parallel.
     """
+    extra = {}
+    if isinstance(points, Mesh):
+        given, points = points, points.points
+
+        def own(value, name):  # the argument, else the Mesh's field when it has one
+            field = getattr(given, name)
+            return field if value is None and field is not None and len(field) > 0 else value
+
+        if facets is None and len(given.facets) > 0:
+            facets, facet_holes = given.facets, own(facet_holes, "facet_holes")
+            markers = own(markers, "facet_markers")
+            extra["facet_sources"] = given.facet_sources
+        holes, regions = own(holes, "holes"), own(regions, "regions")
+        point_markers = own(point_markers, "point_markers")
+        point_attributes = own(point_attributes, "point_attributes")
+        extra["first_number"] = given.first_number
     if facet_holes is not None and facets is None:
         raise ValueError("facet_holes: give facets too (one entry per facet)")
     if point_attributes is not None:
@@ -57,6 +77,7 @@ def tetrahedralize(points, facets=None, *, switches="", holes=None, regions=None
     fields = {"points": points, "holes": holes, "regions": regions, "facet_holes": facet_holes,
               "point_markers": point_markers, "point_attributes": point_attributes}
     fields.update(_facet_fields(facets, markers))
+    fields.update(extra)
     switches = str(switches)
     if facets is not None and "p" not in switches:
         switches = "p" + switches.lstrip("-")

@@ -34,7 +34,9 @@ class Mesh:
     face_markers (f,); edges (e,2) and edge_markers (e,) (switch e).
     PLC fields (from read() of .poly/.smesh/.off/...): facets (list of facets, each a list of
     polygons, each a list of point indices), facet_markers, facet_holes (None, or per facet an
-    (h,3) array), holes (h,3), regions (r,5).
+    (h,3) array), holes (h,3), regions (r,5); facet_sources: where read() found each facet
+    ({"file": "bar.poly", "places": (m,) line numbers (byte offsets when "bytes" is True)}, or
+    None), which tetrahedralize(mesh) passes on so that its errors name file:line.
     stats: a dict of counts and the run's log lines ("log"); first_number: the numbering of the
     files the mesh came from (0 or 1), used by write().
     """
@@ -46,6 +48,7 @@ class Mesh:
         self.first_number = int(fields.pop("first_number", 0) or 0)
         self.facets = list(fields.pop("facets", None) or [])
         self.facet_holes = fields.pop("facet_holes", None)
+        self.facet_sources = fields.pop("facet_sources", None)
         for name, (dtype, cols) in _ARRAYS.items():
             value = fields.pop(name, None)
             setattr(self, name, _empty(dtype, cols) if value is None else np.asarray(value))
@@ -60,6 +63,7 @@ class Mesh:
         d = {name: getattr(self, name) for name in _ARRAYS}
         d["facets"] = self.facets
         d["facet_holes"] = self.facet_holes
+        d["facet_sources"] = self.facet_sources
         d["first_number"] = self.first_number
         return d
 
