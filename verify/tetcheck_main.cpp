@@ -1,7 +1,8 @@
 // tetcheck — validates a tetrahedral mesh (TetGen files from any tool) with tetverify.
 //   tetcheck MESHBASE [--input X.node | --plc X.poly|.smesh|.off|.stl|.ply|.mesh|.msh] [--delaunay]
 //            [--cdt] [--regions] [--distinct-regions] [--bounds] [--quality Q] [--max-volume A]
-//            [--tolerance T] [--steiner-ulps N] [--no-merge] [--checks NAME,...]
+//            [--tolerance T] [--steiner-ulps N] [--no-merge] [--no-boundary-steiner]
+//            [--no-facet-steiner] [--checks NAME,...]
 //            [--html REPORT.html [--cut AXIS[=POS]]]
 // Reads MESHBASE.node and MESHBASE.ele, and MESHBASE.face / .neigh / .vol when they exist; or
 // a Medit volume mesh MESHBASE.mesh (its Triangles become the listed faces with their refs);
@@ -33,7 +34,8 @@ const char* const kUsage =
     "usage: tetcheck MESHBASE [--input X.node | --plc X.poly] [--delaunay | --cdt] [--regions]\n"
     "                [--distinct-regions] [--bounds] [--quality Q] [--max-volume A] [--json]\n"
     "                [--timing] [--max-offenders N] [--tolerance T] [--steiner-ulps N]\n"
-    "                [--no-merge] [--checks NAME,NAME...] [--html FILE [--cut AXIS[=POS]]]\n"
+    "                [--no-merge] [--no-boundary-steiner | --no-facet-steiner]\n"
+    "                [--checks NAME,NAME...] [--html FILE [--cut AXIS[=POS]]]\n"
     "  reads MESHBASE.node, MESHBASE.ele and, when present, MESHBASE.face, .neigh and .vol;\n"
     "  or the Medit volume mesh MESHBASE.mesh, or the gmsh volume mesh MESHBASE.msh\n"
     "  --input X.node  the point set the mesh was made from (default: the mesh's own points)\n"
@@ -58,8 +60,13 @@ const char* const kUsage =
     "  --no-merge      with --plc: the mesh kept every input facet apart (tetmesh/tetgen -M);\n"
     "                  by default exactly coplanar neighbours with one marker are checked as\n"
     "                  one facet and the edges between them are not required\n"
+    "  --no-boundary-steiner  with --plc: the mesh was made with -Y: no face or segment\n"
+    "                  edge of a facet bounding the domain has a Steiner point (a vertex at\n"
+    "                  no input point) as a corner\n"
+    "  --no-facet-steiner  with --plc: the same on every facet and segment (-YY)\n"
     "  --checks A,B    run and report only these checks, e.g. --checks regions,holes\n"
-    "                  (naming one turns its group on: regions, cdt, delaunay, bounds)\n"
+    "                  (naming one turns its group on: regions, cdt, delaunay, bounds,\n"
+    "                  boundary_steiner)\n"
     "  --json          print the results as JSON\n"
     "  --max-offenders N  offending items listed per check (default 10)\n"
     "  --timing        print the time spent reading and in each check to stderr\n"
@@ -184,7 +191,7 @@ bool parse_positive(const char* text, double* out) {
 // Every check by name, and the group a name turns on (tetcheck --checks).
 struct CheckName {
   const char* name;
-  enum Group { kValidity, kPlc, kCdt, kRegions, kDelaunay, kQuality, kVolume, kBounds } group;
+  enum Group { kValidity, kPlc, kCdt, kRegions, kDelaunay, kQuality, kVolume, kBounds, kSteiner } group;
 };
 const CheckName kChecks[] = {
     {"indices", CheckName::kValidity},        {"orientation", CheckName::kValidity},
@@ -198,7 +205,7 @@ const CheckName kChecks[] = {
     {"cgal_identity", CheckName::kDelaunay},  {"radius_edge", CheckName::kQuality},
     {"max_volume", CheckName::kVolume},       {"tet_volume_bounds", CheckName::kBounds},
     {"region_volume", CheckName::kBounds},    {"facet_area", CheckName::kBounds},
-    {"segment_length", CheckName::kBounds}};
+    {"segment_length", CheckName::kBounds},   {"boundary_steiner", CheckName::kSteiner}};
 
 // Splits "a,b" into names, checks each and turns its group on. Empty string: fine.
 std::string select_checks(const std::string& list, tetverify::VerifyRequest& req) {
@@ -216,6 +223,7 @@ std::string select_checks(const std::string& list, tetverify::VerifyRequest& req
     if (found->group == CheckName::kRegions) req.regions = true;
     if (found->group == CheckName::kDelaunay) req.delaunay = true;
     if (found->group == CheckName::kBounds) req.size_bounds = true;
+    if (found->group == CheckName::kSteiner && req.boundary_steiner == 0) req.boundary_steiner = 1;
     if (found->group == CheckName::kQuality && !(req.max_radius_edge > 0))
       return "--checks radius_edge needs --quality Q";
     if (found->group == CheckName::kVolume && !(req.max_volume > 0))
@@ -306,6 +314,8 @@ int main(int argc, char** argv) {
       checks_given = true;
     } else if (a == "--no-merge") {
       req.merge_coplanar = false;
+    } else if (a == "--no-boundary-steiner" || a == "--no-facet-steiner") {
+      req.boundary_steiner = std::max(req.boundary_steiner, a == "--no-facet-steiner" ? 2 : 1);
     } else if (a == "--tolerance" || a == "--steiner-ulps") {
       const char* v = value();
       double* target = a == "--tolerance" ? &req.tolerance : &req.steiner_ulps;
@@ -330,6 +340,8 @@ int main(int argc, char** argv) {
   }
   if ((req.cdt || req.regions) && plc_path.empty())
     return usage_error("--cdt and --regions need --plc");
+  if (req.boundary_steiner > 0 && plc_path.empty())
+    return usage_error("--no-boundary-steiner and --no-facet-steiner need --plc");
   if (req.tolerance > 0 && plc_path.empty()) return usage_error("--tolerance needs --plc");
   if (cut_axis_given && html_path.empty()) return usage_error("--cut needs --html");
 

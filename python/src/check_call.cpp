@@ -63,6 +63,8 @@ tetverify::VerifyRequest request_from(const py::dict& d) {
       r.region_attribute_mode = value.cast<int>();
     else if (k == "size_bounds")
       r.size_bounds = value.cast<bool>();
+    else if (k == "boundary_steiner")
+      r.boundary_steiner = value.cast<int>();
     else if (k == "steiner_ulps")
       r.steiner_ulps = value.cast<double>();
     else if (k == "tolerance")

@@ -102,7 +102,8 @@ def check(mesh, tets=None, *, input=None, facets=None, markers=None, holes=None,
     check_regions: region attributes and holes (PLC input, tets from switch A).
     options  more VerifyRequest fields: validity, plc_conformity, region_attribute_mode,
              size_bounds, steiner_ulps, tolerance, merge_coplanar, checks (list of names),
-             max_radius_edge, max_volume, max_offenders.
+             max_radius_edge, max_volume, max_offenders, boundary_steiner (1: made with -Y,
+             no Steiner point on a facet bounding the domain; 2: -YY, on no facet).
     Returns {"passed": bool, "checks": [{"name", "passed", "applicable", "note", "counts",
     "failures", "offenders": [{"kind", "id", "vertices", "coordinates", "what"}], "seconds"}]}
     with 0-based ids.

@@ -21,4 +21,18 @@ struct CdtCheck {
 
 CdtCheck check_constrained_delaunay(const CdtMesh& mesh, const Domain& domain);
 
+// -C under -Y (level 1) / -YY (level 2): the promise itself. No face on a facet that bounds the
+// domain (a facet with a subface between a kept tet and a removed one; -YY: any facet) and no
+// edge of such a facet's segments has a Steiner point as a corner. `first` names the face or
+// segment, its facet (with its file:line when known) and the point's coordinates.
+struct BoundarySteinerCheck {
+  std::size_t faces = 0, segment_edges = 0;  // checked
+  std::size_t violations = 0;                // faces and edges with a Steiner corner
+  std::string first;
+};
+
+BoundarySteinerCheck check_boundary_steiner(const CdtMesh& mesh, const plc::Plc& plc,
+                                            const Recovery& recovery, const Domain& domain,
+                                            int level);
+
 }  // namespace tetmesh::cdt

@@ -213,6 +213,19 @@ MeshData mesh_plc(const Options& options, const MeshData& in, const LogSink& log
   }
   const double t_carve = seconds_since(phase);
 
+  if (options.check >= 1 && options.no_boundary_split > 0) {
+    const BoundarySteinerCheck b =
+        check_boundary_steiner(mesh, plc, recovery, domain, options.no_boundary_split);
+    const std::string y = options.no_boundary_split >= 2 ? "-YY" : "-Y";
+    if (b.violations > 0)
+      throw Error(ErrorKind::Internal, y + " left Steiner points on the boundary it keeps: " +
+                                           std::to_string(b.violations) +
+                                           " faces and segment edges; " + b.first);
+    if (talk)
+      log("Checking " + y + ": " + std::to_string(b.faces) + " faces and " +
+          std::to_string(b.segment_edges) + " segment edges of the kept facets have no Steiner " +
+          "point: ok.");
+  }
   if (options.check >= 2) {
     const CdtCheck c = check_constrained_delaunay(mesh, domain);
     // -Y trades the property for the boundary: the interior points that replace boundary

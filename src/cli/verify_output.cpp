@@ -23,6 +23,8 @@ bool verify_output(const Options& o, const MeshData& in, const MeshData& out, st
   // PLC checks apply when `in` has facets (-p): -C conformity, segments and face markers.
   req.plc_conformity = o.plc;
   req.merge_coplanar = !o.no_merge;  // -M: every input facet and edge on its own
+  // -Y / -YY promise boundary faces and segments without Steiner points: -C checks it.
+  if (o.plc) req.boundary_steiner = o.no_boundary_split;
   if (o.region_attributes > 0) {
     req.regions = true;
     req.region_attribute_mode = o.region_attributes;

@@ -3,7 +3,7 @@ import numpy as np
 import pytest
 
 import tetmesh
-from helpers import CUBE_POINTS, CUBE_QUADS, random_points, two_boxes
+from helpers import CUBE_POINTS, CUBE_QUADS, DATA, random_points, two_boxes
 
 
 def by_name(report):
@@ -90,3 +90,16 @@ def test_malformed_check_arrays_raise():
     assert info.value.kind == "input" and "finite" in str(info.value)
     with pytest.raises(tetmesh.Error):
         tetmesh.check(mesh, input=np.full((8, 3), np.inf), facets=CUBE_QUADS)
+
+
+def test_boundary_steiner_option():
+    # hole.off needs Steiner points on its boundary under plain -p, none under -pY.
+    plc = tetmesh.read(DATA.parent.parent / "corpora" / "public" / "TetGenTests" / "cgal" / "hole.off")
+    plain = tetmesh.tetrahedralize(plc, switches="Q")
+    kept = tetmesh.tetrahedralize(plc, switches="QY")
+    for mesh, passed in ((plain, False), (kept, True)):
+        r = tetmesh.check(mesh, input=plc, boundary_steiner=1)
+        (c,) = [c for c in r["checks"] if c["name"] == "boundary_steiner"]
+        assert c["passed"] == passed and r["passed"] == passed
+        assert (c["counts"]["steiner_points"] > 0) == (not passed)
+    assert "boundary_steiner" not in [c["name"] for c in tetmesh.check(plain, input=plc)["checks"]]

@@ -67,5 +67,7 @@ CheckResult check_tet_volume_bounds(Context& ctx);
 CheckResult check_region_volume(Context& ctx);
 CheckResult check_facet_area(Context& ctx);
 CheckResult check_segment_length(Context& ctx);
+// -Y / -YY (check_boundary_steiner.cpp)
+CheckResult check_boundary_steiner(Context& ctx);
 
 }  // namespace tetverify

@@ -56,6 +56,8 @@ std::vector<CheckResult> verify_mesh(const tetmesh::MeshData& mesh, const tetmes
     run({{"conformity", check_conformity},
          {"segments", check_segments},
          {"face_markers", check_face_markers}});
+  if (plc && req.boundary_steiner > 0)
+    run({{"boundary_steiner", check_boundary_steiner}});
   if (plc && req.cdt) run({{"constrained_delaunay", check_constrained_delaunay}});
   if (plc && req.regions) run({{"regions", check_regions}, {"holes", check_holes}});
   if (req.delaunay) {

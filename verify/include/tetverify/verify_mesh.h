@@ -13,6 +13,7 @@
 //   validity  indices, orientation, face_sharing, closed_boundary, neighbors, trifaces, volume
 //   delaunay  delaunay, vertex_set, convex_hull, cgal_identity           (req.delaunay)
 //   plc       conformity, segments, face_markers       (PLC input and req.plc_conformity)
+//   -Y        boundary_steiner                         (PLC input and req.boundary_steiner)
 //   cdt       constrained_delaunay                     (PLC input and req.cdt)
 //   regions   regions, holes                           (PLC input and req.regions)
 //   delaunay  (point sets only)
@@ -47,6 +48,9 @@ struct VerifyRequest {
   // region_attribute_mode = 2.
   bool plc_conformity = true;     // conformity, segments, face_markers
   bool cdt = false;               // constrained_delaunay
+  // -Y (1) / -YY (2): boundary_steiner, no Steiner point (a vertex at no input point) on a
+  // face or segment edge of a facet bounding the domain (-Y) or of any facet (-YY).
+  int boundary_steiner = 0;
   bool regions = false;           // regions, holes
   int region_attribute_mode = 0;  // 2 (-AA): every region has a distinct nonzero attribute
   bool size_bounds = false;       // .vol per-tet, region (-a), .var facet area / segment length
