@@ -1,6 +1,7 @@
 #include "output/steiner_attributes.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 
@@ -35,6 +36,88 @@ void barycentric(const double* p, const double* a, const double* b, const double
   w[0] = area(P, B, C) / total;
   w[1] = area(A, P, C) / total;
   w[2] = 1.0 - w[0] - w[1];
+}
+
+// Barycentric weights of p in tet abcd (doubles); all >= 0 when p is inside.
+void barycentric(const double* p, const double* const q[4], double w[4]) {
+  auto det = [](const double* a, const double* b, const double* c, const double* d) {
+    double u[3], v[3], x[3];
+    for (int k = 0; k < 3; ++k) u[k] = b[k] - a[k], v[k] = c[k] - a[k], x[k] = d[k] - a[k];
+    return u[0] * (v[1] * x[2] - v[2] * x[1]) - u[1] * (v[0] * x[2] - v[2] * x[0]) +
+           u[2] * (v[0] * x[1] - v[1] * x[0]);
+  };
+  const double total = det(q[0], q[1], q[2], q[3]);
+  if (total == 0 || !std::isfinite(total)) {
+    w[0] = w[1] = w[2] = w[3] = -1;
+    return;
+  }
+  w[0] = det(p, q[1], q[2], q[3]) / total;
+  w[1] = det(q[0], p, q[2], q[3]) / total;
+  w[2] = det(q[0], q[1], p, q[3]) / total;
+  w[3] = 1.0 - w[0] - w[1] - w[2];
+}
+
+// An interior point that -Y put where a boundary Steiner point was (InVolume, no -i owner):
+// barycentric in a tet of its neighbours, as TetGen interpolates in the tet holding a new point.
+// v lies inside its star, so the ray from any link vertex d through v leaves the star through
+// a link face F, and v is in the tet (F, d): of the pairs whose corners have attributes
+// (`known`) the one holding v deepest (largest smallest weight) is used. False when no pair
+// has all corners known yet; with `any`, the deepest pair even if v is outside it, and else
+// the neighbours' average.
+bool interior_point_attributes(const cdt::CdtMesh& mesh, VertexId v, std::size_t na,
+                               const std::vector<char>& known, bool any, std::vector<double>& attrs) {
+  std::vector<std::array<VertexId, 3>> faces;
+  std::vector<VertexId> link;
+  mesh.for_each_tet_around(v, [&](cdt::TetId t) {
+    const VertexId* c = mesh.tets().vertices(t);
+    std::array<VertexId, 3> f{};
+    int n = 0;
+    for (int k = 0; k < 4; ++k)
+      if (c[k] != v && n < 3) f[static_cast<std::size_t>(n++)] = c[k];
+    if (n != 3 || f[0] < 0 || f[1] < 0 || f[2] < 0) return;  // the ghost vertex
+    faces.push_back(f);
+    link.insert(link.end(), f.begin(), f.end());
+  });
+  std::sort(link.begin(), link.end());
+  link.erase(std::unique(link.begin(), link.end()), link.end());
+  auto is_known = [&](VertexId x) { return known[static_cast<std::size_t>(x)] != 0; };
+  const double* p = mesh.point(v);
+  double best = -std::numeric_limits<double>::infinity(), best_w[4] = {0, 0, 0, 0};
+  std::array<VertexId, 4> best_tet{};
+  for (const auto& f : faces) {
+    if (!is_known(f[0]) || !is_known(f[1]) || !is_known(f[2])) continue;
+    for (VertexId d : link) {
+      if (d == f[0] || d == f[1] || d == f[2] || !is_known(d)) continue;
+      const double* q[4] = {mesh.point(f[0]), mesh.point(f[1]), mesh.point(f[2]), mesh.point(d)};
+      double w[4];
+      barycentric(p, q, w);
+      const double margin = std::min({w[0], w[1], w[2], w[3]});
+      if (margin > best) {
+        best = margin;
+        std::copy(w, w + 4, best_w);
+        best_tet = {f[0], f[1], f[2], d};
+      }
+    }
+  }
+  double* out = &attrs[na * static_cast<std::size_t>(v)];
+  if (best >= -1e-9 || (any && best > -1)) {
+    for (std::size_t k = 0; k < na; ++k) {
+      double sum = 0;
+      for (int c = 0; c < 4; ++c)
+        sum += best_w[c] * attrs[na * static_cast<std::size_t>(best_tet[static_cast<std::size_t>(c)]) + k];
+      out[k] = sum;
+    }
+    return true;
+  }
+  if (!any) return false;
+  std::size_t n = 0;
+  for (VertexId x : link)
+    if (is_known(x)) {
+      ++n;
+      for (std::size_t k = 0; k < na; ++k) out[k] += attrs[na * static_cast<std::size_t>(x) + k];
+    }
+  for (std::size_t k = 0; k < na && n > 0; ++k) out[k] /= static_cast<double>(n);
+  return true;
 }
 
 }  // namespace
@@ -105,6 +188,30 @@ std::vector<double> steiner_point_attributes(const plc::Plc& plc, const cdt::Cdt
                 in.add_point_attributes.begin() + static_cast<std::ptrdiff_t>(na * (owner + 1)),
                 out);
     }
+  }
+
+  // -Y's interior points last: their neighbours may be Steiner points of any kind, or other
+  // interior points (in passes, each using the ones done before).
+  std::vector<char> known(nv, 1);
+  std::vector<VertexId> interior;
+  for (std::size_t v = ninput; v < nv; ++v) {
+    const VertexId id = static_cast<VertexId>(v);
+    if (mesh.kind(id) == PointKind::Removed ||
+        (mesh.kind(id) == PointKind::InVolume && mesh.owner(id) < 0)) {
+      known[v] = 0;
+      if (mesh.kind(id) == PointKind::InVolume && mesh.tet_of_vertex(id) >= 0) interior.push_back(id);
+    }
+  }
+  for (bool any = false; !interior.empty();) {
+    std::vector<VertexId> left;
+    for (VertexId v : interior) {
+      if (interior_point_attributes(mesh, v, na, known, any, attrs))
+        known[static_cast<std::size_t>(v)] = 1;
+      else
+        left.push_back(v);
+    }
+    any = left.size() == interior.size();  // no progress: take the best there is
+    interior = left;
   }
   return attrs;
 }

@@ -1,7 +1,8 @@
 // Point attributes of the points a -p run adds, interpolated from the input's (as TetGen does):
 // linearly along the segment a point splits, barycentrically in the facet triangle holding it,
-// and the -i file's own attributes for an added point. Doubles: attributes describe, they
-// decide nothing.
+// barycentrically in a tet of its neighbours for an interior point -Y put in (the tet of its
+// star's vertices that holds it deepest), and the -i file's own attributes for an added point.
+// Doubles: attributes describe, they decide nothing.
 #pragma once
 
 #include <vector>

@@ -18,7 +18,7 @@ namespace {
 double linear(const double* p) { return 1.0 + 2.0 * p[0] - 3.0 * p[1] + 0.5 * p[2]; }
 
 struct SteinerCounts {
-  long on_segments = 0, on_facets = 0;
+  long on_segments = 0, on_facets = 0, in_volume = 0;
 };
 
 // The count after `label` in the run's statistics.
@@ -45,6 +45,7 @@ void check_interpolation(PlcCase c, const std::string& switches, SteinerCounts& 
       tetrahedralize(switches, in, [&](std::string_view line) { log.emplace_back(line); });
   counts.on_segments += stat(log, "Steiner points on segments:");
   counts.on_facets += stat(log, "Steiner points on facets:");
+  counts.in_volume += stat(log, "Steiner points in the volume:");
   EXPECT_EQ(out.num_point_attributes, 2) << c.name;
   for (std::size_t i = 0; i < out.num_points(); ++i) {
     const double* p = &out.points[3 * i];
@@ -72,6 +73,20 @@ TEST(SteinerAttributes, LinearAttributesStayLinear) {
   // would prove nothing.
   EXPECT_GT(n.on_segments, 10);
   EXPECT_GE(n.on_facets, 5);
+}
+
+// -Y replaces boundary Steiner points by interior ones; those are interpolated in a tet of
+// their neighbours, which keeps a linear attribute linear too (they got 0 before).
+TEST(SteinerAttributes, InteriorPointsOfMinusYAreInterpolated) {
+  Random r(11);
+  SteinerCounts n;
+  check_interpolation(twisted_prism(6, 25), "pVY", n);
+  check_interpolation(twisted_prism(4, 40), "pVY", n);
+  check_interpolation(star_polyhedron(r, 2, 0.3, 40), "pVY", n);
+  check_interpolation(comb(10, 0.01, 0.8), "pVYY", n);
+  check_interpolation(wedge_fan(5, 2.0, 1.5), "pVYY", n);
+  check_interpolation(star_polyhedron(r, 3, 0.5, 200), "pVY", n);
+  EXPECT_GE(n.in_volume, 5) << "too few interior Steiner points to test";
 }
 
 TEST(SteinerAttributes, AddedPointsKeepTheirOwnAttributes) {
