@@ -18,13 +18,6 @@ Box Box::around(std::initializer_list<const double*> points) {
   return box;
 }
 
-void Box::include(const Box& other) {
-  for (int k = 0; k < 3; ++k) {
-    lo[k] = std::min(lo[k], other.lo[k]);
-    hi[k] = std::max(hi[k], other.hi[k]);
-  }
-}
-
 BoxTree::BoxTree(const std::vector<Box>& boxes) {
   if (boxes.empty()) return;
   order_.resize(boxes.size());
@@ -41,6 +34,10 @@ void BoxTree::build(const std::vector<Box>& boxes) {
   struct Task {
     int node, first, count;
   };
+  // Box centres, 3 per box, computed once rather than in every comparison of every split.
+  std::vector<double> centres(3 * boxes.size());
+  for (std::size_t i = 0; i < boxes.size(); ++i)
+    for (int k = 0; k < 3; ++k) centres[3 * i + k] = 0.5 * boxes[i].lo[k] + 0.5 * boxes[i].hi[k];
   nodes_.emplace_back();
   std::vector<Task> tasks{{0, 0, static_cast<int>(boxes.size())}};
   while (!tasks.empty()) {
@@ -58,10 +55,10 @@ void BoxTree::build(const std::vector<Box>& boxes) {
     for (int k = 1; k < 3; ++k)
       if (box.hi[k] - box.lo[k] > box.hi[axis] - box.lo[axis]) axis = k;
     int half = t.count / 2;
-    auto centre = [&](int i) { return 0.5 * boxes[i].lo[axis] + 0.5 * boxes[i].hi[axis]; };
+    const double* along = centres.data() + axis;
     std::nth_element(order_.begin() + t.first, order_.begin() + t.first + half,
                      order_.begin() + t.first + t.count,
-                     [&](int i, int j) { return centre(i) < centre(j); });
+                     [along](int i, int j) { return along[3 * i] < along[3 * j]; });
     int left = static_cast<int>(nodes_.size());
     nodes_.emplace_back();
     nodes_.emplace_back();

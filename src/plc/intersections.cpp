@@ -26,26 +26,35 @@ std::vector<Intersection> find_intersections(const double* points, std::size_t n
   }
   BoxTree tree(boxes);
 
-  std::vector<Intersection> found;
-  std::vector<int> candidates;
-  for (std::size_t i = 0; i < triangles.size(); ++i) {
+  // Every overlapping pair once, tested as (lower index, higher index); the hits are then put
+  // in increasing order, so the answer does not depend on the tree's layout. With max_reports,
+  // only the smallest pairs so far are kept (at most twice max_reports at any time).
+  struct Hit {
+    int a, b;
+    TriangleContact contact;
+    bool operator<(const Hit& o) const { return a != o.a ? a < o.a : b < o.b; }
+  };
+  std::vector<Hit> hits;
+  auto keep_smallest = [&hits, max_reports] {
+    std::sort(hits.begin(), hits.end());
+    if (max_reports != 0 && hits.size() > max_reports) hits.resize(max_reports);
+  };
+  tree.for_each_overlapping_pair([&](int i, int j) {
+    if (triangles[i].facet == triangles[j].facet) return;
+    if (i > j) std::swap(i, j);
     const FacetTriangle& a = triangles[i];
-    candidates.clear();
-    tree.for_each_overlap(boxes[i], [&](int j) {
-      if (static_cast<std::size_t>(j) > i && triangles[j].facet != a.facet) candidates.push_back(j);
-    });
-    // Pairs in increasing order whatever the tree's layout, so max_reports cuts the same list.
-    std::sort(candidates.begin(), candidates.end());
+    const FacetTriangle& b = triangles[j];
     const double* p[3] = {corner(a.v[0]), corner(a.v[1]), corner(a.v[2])};
-    for (int j : candidates) {
-      const FacetTriangle& b = triangles[j];
-      const double* q[3] = {corner(b.v[0]), corner(b.v[1]), corner(b.v[2])};
-      TriangleContact contact = triangle_contact(p, a.v, q, b.v);
-      if (contact == TriangleContact::None) continue;
-      found.push_back({static_cast<int>(i), j, to_string(contact)});
-      if (max_reports != 0 && found.size() >= max_reports) return found;
-    }
-  }
+    const double* q[3] = {corner(b.v[0]), corner(b.v[1]), corner(b.v[2])};
+    const TriangleContact contact = triangle_contact(p, a.v, q, b.v);
+    if (contact == TriangleContact::None) return;
+    hits.push_back({i, j, contact});
+    if (max_reports != 0 && hits.size() >= 2 * max_reports) keep_smallest();
+  });
+  keep_smallest();
+  std::vector<Intersection> found;
+  found.reserve(hits.size());
+  for (const Hit& h : hits) found.push_back({h.a, h.b, to_string(h.contact)});
   return found;
 }
 
