@@ -1,9 +1,12 @@
 #include "plc/facet_triangles.h"
 
 #include <algorithm>
+#include <cmath>
+#include <utility>
 
 #include "plc/projection.h"
 #include "plc/triangulate_2d.h"
+#include "predicates/predicates.h"
 
 namespace tetmesh::plc {
 
@@ -35,10 +38,37 @@ FacetGraph facet_graph(const Plc& plc, const PlcFacet& facet) {
   return g;
 }
 
+namespace {
+
+// A facet that is one triangle with no holes (most facets of surface files): the triangle
+// triangulate_2d gives it (its lone-triangle case: the sorted corners, turned counterclockwise
+// in the projection), without building the graph. False when the facet is anything else or the
+// shortcut cannot decide (collinear or non-finite corners: triangulate_2d settles those).
+bool lone_triangle(const Plc& plc, const PlcFacet& facet, int f, std::vector<FacetTriangle>& out) {
+  if (facet.polygons.size() != 1 || facet.polygons[0].size() != 3 || !facet.holes.empty())
+    return false;
+  int v[3] = {facet.polygons[0][0], facet.polygons[0][1], facet.polygons[0][2]};
+  std::sort(v, v + 3);
+  if (v[0] == v[1] || v[1] == v[2]) return false;
+  Point2 q[3];
+  for (int k = 0; k < 3; ++k) {
+    q[k] = drop_axis(plc.point(v[k]), facet.drop_axis);
+    if (!std::isfinite(q[k][0]) || !std::isfinite(q[k][1])) return false;
+  }
+  const double o = predicates::orient2d(q[0].data(), q[1].data(), q[2].data());
+  if (o == 0) return false;
+  if (o < 0) std::swap(v[1], v[2]);
+  out.push_back(FacetTriangle{{v[0], v[1], v[2]}, f});
+  return true;
+}
+
+}  // namespace
+
 std::vector<FacetTriangle> facet_triangles(const Plc& plc) {
   std::vector<FacetTriangle> out;
   for (std::size_t f = 0; f < plc.facets.size(); ++f) {
     const PlcFacet& facet = plc.facets[f];
+    if (lone_triangle(plc, facet, static_cast<int>(f), out)) continue;
     const FacetGraph g = facet_graph(plc, facet);
     const std::vector<int>& verts = g.verts;
     const Graph2d& graph = g.graph;
