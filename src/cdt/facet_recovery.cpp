@@ -90,19 +90,31 @@ void Recovery::triangulate_facet(int facet) {
 
   const std::vector<int> tris = plc::triangulate_2d(facet_graph(facet, verts));
 
-  // Keep the ids (and marks) of subfaces that survive; retire the others.
-  std::map<Triple, int> old;
-  for (int id : facet_subfaces_[f]) old.emplace(sorted(subfaces_[static_cast<std::size_t>(id)].v), id);
+  // Keep the ids (and marks) of subfaces that survive; retire the others. The old subfaces by
+  // corners, sorted, the first of equal corners kept; each can be taken over once.
+  std::vector<std::pair<Triple, int>> old;
+  old.reserve(facet_subfaces_[f].size());
+  for (int id : facet_subfaces_[f]) old.emplace_back(sorted(subfaces_[static_cast<std::size_t>(id)].v), id);
+  auto by_corners = [](const std::pair<Triple, int>& x, const std::pair<Triple, int>& y) {
+    return x.first < y.first;
+  };
+  std::stable_sort(old.begin(), old.end(), by_corners);
+  old.erase(std::unique(old.begin(), old.end(),
+                        [](const auto& x, const auto& y) { return x.first == y.first; }),
+            old.end());
+  std::vector<char> taken(old.size(), 0);
   std::vector<int> now;
   now.reserve(tris.size() / 3);
   for (std::size_t i = 0; i + 2 < tris.size(); i += 3) {
     Subface sf;
     for (int k = 0; k < 3; ++k) sf.v[k] = verts[static_cast<std::size_t>(tris[i + k])];
     sf.facet = facet;
-    auto it = old.find(sorted(sf.v));
-    if (it != old.end()) {
+    const std::pair<Triple, int> key{sorted(sf.v), 0};
+    const auto it = std::lower_bound(old.begin(), old.end(), key, by_corners);
+    const std::size_t at = static_cast<std::size_t>(it - old.begin());
+    if (it != old.end() && it->first == key.first && !taken[at]) {
       now.push_back(it->second);
-      old.erase(it);
+      taken[at] = 1;
       continue;
     }
     now.push_back(static_cast<int>(subfaces_.size()));
@@ -110,8 +122,9 @@ void Recovery::triangulate_facet(int facet) {
     subface_marked_.push_back(0);
     subface_seen_.push_back(-1);
   }
-  for (const auto& entry : old) {
-    const int id = entry.second;
+  for (std::size_t i = 0; i < old.size(); ++i) {
+    if (taken[i]) continue;
+    const int id = old[i].second;
     unmark_subface(id);
     subfaces_[static_cast<std::size_t>(id)].facet = -1;
   }

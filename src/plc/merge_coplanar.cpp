@@ -1,6 +1,7 @@
 #include "plc/merge_coplanar.h"
 
 #include <algorithm>
+#include <array>
 #include <map>
 #include <numeric>
 #include <utility>
@@ -85,6 +86,22 @@ void add_opening_holes(const Plc& plc, const std::vector<const PlcFacet*>& membe
   std::sort(constraint.begin(), constraint.end());
   const std::vector<int> tris = triangulate_2d(graph);
   const std::size_t nt = tris.size() / 3;
+  // Each member's box in the projection: a point outside it is outside the member (winding
+  // number 0), so most members are passed over without their winding test.
+  std::vector<std::array<double, 4>> member_box;  // lo x, lo y, hi x, hi y
+  member_box.reserve(members.size());
+  for (const PlcFacet* m : members) {
+    std::array<double, 4> box{};
+    bool first = true;
+    for (int v : m->polygons[0]) {
+      const Point2 q = drop_axis(plc.point(v), axis);
+      if (first) box = {q[0], q[1], q[0], q[1]};
+      first = false;
+      box = {std::min(box[0], q[0]), std::min(box[1], q[1]), std::max(box[2], q[0]),
+             std::max(box[3], q[1])};
+    }
+    member_box.push_back(box);
+  }
   std::vector<char> outside(nt, 0);
   for (std::size_t t = 0; t < nt; ++t) {
     // A sample point strictly inside the triangle (checked exactly: a rounded centroid of a
@@ -107,9 +124,10 @@ void add_opening_holes(const Plc& plc, const std::vector<const PlcFacet*>& membe
       }
     }
     bool covered = !sampled;
-    for (const PlcFacet* m : members) {
-      if (covered) break;
-      covered = inside_polygon(plc, m->polygons[0], c, axis);
+    for (std::size_t i = 0; i < members.size() && !covered; ++i) {
+      const std::array<double, 4>& box = member_box[i];
+      if (c[0] < box[0] || c[1] < box[1] || c[0] > box[2] || c[1] > box[3]) continue;
+      covered = inside_polygon(plc, members[i]->polygons[0], c, axis);
     }
     outside[t] = covered ? 0 : 1;
   }
