@@ -1,6 +1,9 @@
 #include "predicates/exact_unscaled.h"
 
+#include <algorithm>
 #include <cmath>
+#include <cstddef>
+#include <vector>
 
 #include "predicates/exact_evaluation.h"
 #include "predicates/expansion.h"
@@ -131,6 +134,117 @@ bool unscaled(const double* const (&points)[N], int dims) {
   return plan.use_expansions && plan.shift == 0;
 }
 
+// Expansions of run-time length, for insphere with two-part differences: fixed worst-case
+// buffers would take hundreds of kilobytes, the actual expansions are a few dozen components.
+// They live in a per-thread bump arena of chunks (a chunk never moves, so earlier results stay
+// valid), emptied after each evaluation. The operations are Fixed's: the same kernels on the
+// same operands in the same order as Expansion's operators, so the same double. (Compressing
+// the expansions, Shewchuk 1997 sec. 2.8, was tried: on sphere.smesh's nearly cospherical
+// points it saved nothing, the expansions stay short.)
+class Arena {
+ public:
+  double* take(int n) {
+    const std::size_t need = static_cast<std::size_t>(n > 0 ? n : 1);
+    if (chunk_ == chunks_.size() || used_ + need > chunks_[chunk_].size()) {
+      if (chunk_ < chunks_.size()) ++chunk_;
+      while (chunk_ < chunks_.size() && chunks_[chunk_].size() < need) ++chunk_;
+      if (chunk_ == chunks_.size()) chunks_.emplace_back(std::max<std::size_t>(need, 8192));
+      used_ = 0;
+    }
+    double* at = chunks_[chunk_].data() + used_;
+    used_ += need;
+    return at;
+  }
+  void clear() {
+    chunk_ = 0;
+    used_ = 0;
+  }
+
+ private:
+  std::vector<std::vector<double>> chunks_;
+  std::size_t chunk_ = 0, used_ = 0;
+};
+
+struct Dynamic {
+  const double* c = nullptr;
+  int n = 0;
+};
+
+Dynamic dynamic_difference(Arena& arena, double a, double b) {
+  const Fixed<2> d = difference(a, b);
+  double* h = arena.take(2);
+  for (int i = 0; i < d.n; ++i) h[i] = d.c[i];
+  return {h, d.n};
+}
+
+Dynamic dynamic_sum(Arena& arena, const Dynamic& e, const Dynamic& f, double sign) {
+  double* h = arena.take(e.n + f.n);
+  return {h, expansion_sum(e.c, e.n, f.c, f.n, sign, h)};
+}
+
+// Expansion's operator*: the longer factor (a on a tie) scaled by each component of the
+// shorter, the scaled copies summed from the first.
+Dynamic dynamic_product(Arena& arena, const Dynamic& a, const Dynamic& b) {
+  const Dynamic& longer = a.n >= b.n ? a : b;
+  const Dynamic& shorter = a.n >= b.n ? b : a;
+  if (shorter.n == 0) return {};
+  double* h = arena.take(2 * longer.n);
+  Dynamic acc{h, expansion_scale(longer.c, longer.n, shorter.c[0], h)};
+  for (int k = 1; k < shorter.n; ++k) {
+    double* t = arena.take(2 * longer.n);
+    const Dynamic term{t, expansion_scale(longer.c, longer.n, shorter.c[k], t)};
+    acc = dynamic_sum(arena, acc, term, 1.0);
+  }
+  return acc;
+}
+
+double dynamic_estimate(const Dynamic& e) {
+  if (e.n == 0) return 0;
+  double s = 0;
+  for (int i = 0; i < e.n; ++i) s += e.c[i];
+  const double top = e.c[e.n - 1];
+  return (s > 0) == (top > 0) && s != 0 ? s : top;
+}
+
+// insphere_determinant on two-part differences (points already known to need no scaling).
+double insphere_two_part(const double* const (&points)[5]) {
+  thread_local Arena arena;
+  arena.clear();
+  const double* e = points[4];
+  Dynamic x[4], y[4], z[4], lift[4];
+  for (int i = 0; i < 4; ++i) {
+    x[i] = dynamic_difference(arena, points[i][0], e[0]);
+    y[i] = dynamic_difference(arena, points[i][1], e[1]);
+    z[i] = dynamic_difference(arena, points[i][2], e[2]);
+    lift[i] = dynamic_sum(arena,
+                          dynamic_sum(arena, dynamic_product(arena, x[i], x[i]),
+                                      dynamic_product(arena, y[i], y[i]), 1.0),
+                          dynamic_product(arena, z[i], z[i]), 1.0);
+  }
+  auto m2 = [&](int i, int j) {
+    return dynamic_sum(arena, dynamic_product(arena, x[i], y[j]), dynamic_product(arena, x[j], y[i]),
+                       -1.0);
+  };
+  const Dynamic m01 = m2(0, 1), m02 = m2(0, 2), m03 = m2(0, 3);
+  const Dynamic m12 = m2(1, 2), m13 = m2(1, 3), m23 = m2(2, 3);
+  auto minor3 = [&](const Dynamic& zp, const Dynamic& zq, const Dynamic& zr, const Dynamic& m_qr,
+                    const Dynamic& m_pr, const Dynamic& m_pq) {
+    return dynamic_sum(arena,
+                       dynamic_sum(arena, dynamic_product(arena, zp, m_qr),
+                                   dynamic_product(arena, zq, m_pr), -1.0),
+                       dynamic_product(arena, zr, m_pq), 1.0);
+  };
+  const Dynamic m_bcd = minor3(z[1], z[2], z[3], m23, m13, m12);
+  const Dynamic m_acd = minor3(z[0], z[2], z[3], m23, m03, m02);
+  const Dynamic m_abd = minor3(z[0], z[1], z[3], m13, m03, m01);
+  const Dynamic m_abc = minor3(z[0], z[1], z[2], m12, m02, m01);
+  const Dynamic left = dynamic_sum(arena, dynamic_product(arena, lift[1], m_acd),
+                                   dynamic_product(arena, lift[0], m_bcd), -1.0);
+  const Dynamic right = dynamic_sum(arena, dynamic_product(arena, lift[3], m_abc),
+                                    dynamic_product(arena, lift[2], m_abd), -1.0);
+  return dynamic_estimate(dynamic_sum(arena, left, right, 1.0));
+}
+
 }  // namespace
 
 bool orient2d_exact_unscaled(const double* a, const double* b, const double* c, double& value) {
@@ -200,16 +314,21 @@ bool insphere_exact_unscaled(const double* a, const double* b, const double* c, 
                              const double* e, double& value) {
   const double* points[5] = {a, b, c, d, e};
   Fixed<1> x[4], y[4], z[4];
-  for (int i = 0; i < 4; ++i) {
+  bool exact_differences = true;
+  for (int i = 0; i < 4 && exact_differences; ++i) {
     const Fixed<2> dx = difference(points[i][0], e[0]);
     const Fixed<2> dy = difference(points[i][1], e[1]);
     const Fixed<2> dz = difference(points[i][2], e[2]);
-    if (dx.n > 1 || dy.n > 1 || dz.n > 1) return false;  // a difference is not exact
+    exact_differences = dx.n <= 1 && dy.n <= 1 && dz.n <= 1;
     x[i] = single(dx);
     y[i] = single(dy);
     z[i] = single(dz);
   }
   if (!unscaled(points, 3)) return false;
+  if (!exact_differences) {
+    value = insphere_two_part(points);
+    return true;
+  }
   // insphere_determinant: (lift1 * M_acd - lift0 * M_bcd) + (lift3 * M_abc - lift2 * M_abd).
   Fixed<6> lift[4];
   for (int i = 0; i < 4; ++i)

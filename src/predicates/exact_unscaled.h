@@ -7,9 +7,10 @@
 // expansion_sum exactly as Expansion's operators call them, in the same order and with the
 // same operands) on fixed-size buffers. So they return the very double the general
 // evaluation returns, in a fraction of its instructions; the unit test compares the two bit
-// for bit. insphere takes this path only when its coordinate differences are exact in doubles
-// (always so for coordinates within a factor of two of each other, Sterbenz): with two-part
-// differences its buffers would need hundreds of kilobytes.
+// for bit. insphere uses fixed buffers when its coordinate differences are exact in doubles
+// (always so for coordinates within a factor of two of each other, Sterbenz); with two-part
+// differences (Steiner points, cospherical surface points) fixed buffers would need hundreds of
+// kilobytes, so it runs the same kernels on expansions sized at run time in a per-thread arena.
 // Each returns false, and leaves `value` alone, when its case does not apply.
 #pragma once
 

@@ -1,6 +1,7 @@
 // The stack-buffer exact stages (exact_unscaled.h) return the very double of the general exact
 // evaluation: on degenerate grid inputs (the case they are there for), on near-degenerate
-// random doubles whose differences are not exact, and they decline what needs scaling.
+// random doubles whose differences are not exact (insphere's arena path), and they decline
+// what needs scaling.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -56,7 +57,7 @@ Counts compare(Coordinates g, Degenerate degenerate, Fast fast, General general)
 }
 
 template <int N, int D, class Degenerate, class Fast, class General>
-void expect_same(Degenerate degenerate, Fast fast, General general, bool noise_taken = true) {
+void expect_same(Degenerate degenerate, Fast fast, General general) {
   const Counts grid =
       compare<N, D>(Coordinates{std::mt19937_64(N * 10 + D), 0.75, 0x1p-24, 5}, degenerate, fast,
                     general);
@@ -66,9 +67,7 @@ void expect_same(Degenerate degenerate, Fast fast, General general, bool noise_t
   Coordinates noisy{std::mt19937_64(N * 10 + D + 1), 0, 0, 0};
   noisy.noise = true;
   const Counts random = compare<N, D>(noisy, degenerate, fast, general);
-  if (noise_taken) {
-    EXPECT_EQ(random.taken, 20000);
-  }
+  EXPECT_EQ(random.taken, 20000);
 }
 
 TEST(ExactUnscaled, Orient2dMatchesTheGeneralEvaluation) {
@@ -105,7 +104,7 @@ TEST(ExactUnscaled, IncircleMatchesTheGeneralEvaluation) {
       [](double (&p)[4][2]) { return incircle_exact_general(p[0], p[1], p[2], p[3]); });
 }
 
-TEST(ExactUnscaled, InsphereMatchesTheGeneralEvaluationWhenItsDifferencesAreExact) {
+TEST(ExactUnscaled, InsphereMatchesTheGeneralEvaluation) {
   expect_same<5, 3>(
       [](double (&p)[5][3]) {  // five corners of an axis-aligned box: cospherical
         p[2][0] = p[0][0], p[2][1] = p[1][1], p[2][2] = p[0][2];
@@ -115,8 +114,33 @@ TEST(ExactUnscaled, InsphereMatchesTheGeneralEvaluationWhenItsDifferencesAreExac
       [](double (&p)[5][3], double& v) {
         return insphere_exact_unscaled(p[0], p[1], p[2], p[3], p[4], v);
       },
-      [](double (&p)[5][3]) { return insphere_exact_general(p[0], p[1], p[2], p[3], p[4]); },
-      false);
+      [](double (&p)[5][3]) { return insphere_exact_general(p[0], p[1], p[2], p[3], p[4]); });
+}
+
+TEST(ExactUnscaled, InsphereOfRoundedSpherePointsMatchesTheGeneralEvaluation) {
+  // Five points of a sphere, rounded to doubles: nearly cospherical, with two-part differences
+  // (sphere.smesh's case, the arena path).
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> u(-1, 1);
+  int positive = 0, negative = 0;
+  for (int i = 0; i < 4000; ++i) {
+    const double centre[3] = {u(rng) * 10, u(rng) * 10, u(rng) * 10};
+    const double radius = 0.5 + u(rng) * 0.25;
+    double p[5][3];
+    for (auto& q : p) {
+      double d[3] = {u(rng), u(rng), u(rng)};
+      const double len = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+      for (int k = 0; k < 3; ++k) q[k] = centre[k] + radius * d[k] / len;
+    }
+    double value = 12345;
+    ASSERT_TRUE(insphere_exact_unscaled(p[0], p[1], p[2], p[3], p[4], value));
+    const double expected = insphere_exact_general(p[0], p[1], p[2], p[3], p[4]);
+    ASSERT_TRUE(same_double(value, expected)) << value << " vs " << expected << " at " << i;
+    positive += expected > 0;
+    negative += expected < 0;
+  }
+  EXPECT_GT(positive, 1000);
+  EXPECT_GT(negative, 1000);
 }
 
 TEST(ExactUnscaled, DeclinesWhatNeedsScalingAndTheExactStagesStillAgree) {
@@ -129,7 +153,9 @@ TEST(ExactUnscaled, DeclinesWhatNeedsScalingAndTheExactStagesStillAgree) {
   EXPECT_FALSE(orient3d_exact_unscaled(a, b, c, d, value));  // 1e-250 is below the window
   EXPECT_GT(orient3d_exact(a, b, c, d), 0);
   const double e[3] = {0.1, 0.2, 0.3}, f[3] = {-0.7, 1, 0}, g[3] = {1e-7, 0, 0};
-  EXPECT_FALSE(insphere_exact_unscaled(a, b, e, f, g, value));  // 1 - 1e-7 is not a double
+  value = 12345;  // 1 - 1e-7 is not a double: two-part differences, the arena path
+  EXPECT_TRUE(insphere_exact_unscaled(a, b, e, f, g, value));
+  EXPECT_TRUE(same_double(value, insphere_exact_general(a, b, e, f, g)));
   EXPECT_TRUE(same_double(insphere_exact(a, b, e, f, g), insphere_exact_general(a, b, e, f, g)));
 }
 
