@@ -1,6 +1,7 @@
 #include "plc/split_segments.h"
 
 #include <algorithm>
+#include <cstddef>
 #include <cstdint>
 #include <utility>
 
@@ -28,11 +29,26 @@ void for_each_edge(const std::vector<int>& polygon, Visit&& visit) {
 std::size_t split_edges_at_vertices(const std::vector<double>& points,
                                     std::vector<PlcFacet>& facets) {
   auto at = [&](int v) { return points.data() + 3 * static_cast<std::size_t>(v); };
-  std::vector<std::uint64_t> keys;
+  // The distinct edges, sorted: bucketed by their smaller end (a counting sort), each vertex's
+  // few keys then sorted in place.
+  const std::size_t num_points = points.size() / 3;
+  std::vector<std::size_t> start(num_points + 1, 0);
   for (const PlcFacet& facet : facets)
     for (const auto& polygon : facet.polygons)
-      for_each_edge(polygon, [&](int a, int b) { keys.push_back(edge_key(a, b)); });
-  std::sort(keys.begin(), keys.end());
+      for_each_edge(polygon, [&](int a, int b) { ++start[static_cast<std::size_t>(std::min(a, b)) + 1]; });
+  for (std::size_t v = 0; v < num_points; ++v) start[v + 1] += start[v];
+  std::vector<std::uint64_t> keys(start[num_points]);
+  {
+    std::vector<std::size_t> fill(start.begin(), start.end() - 1);
+    for (const PlcFacet& facet : facets)
+      for (const auto& polygon : facet.polygons)
+        for_each_edge(polygon, [&](int a, int b) {
+          keys[fill[static_cast<std::size_t>(std::min(a, b))]++] = edge_key(a, b);
+        });
+  }
+  for (std::size_t v = 0; v < num_points; ++v)
+    std::sort(keys.begin() + static_cast<std::ptrdiff_t>(start[v]),
+              keys.begin() + static_cast<std::ptrdiff_t>(start[v + 1]));
   keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
   if (keys.empty()) return 0;
   auto ends = [](std::uint64_t key) {
