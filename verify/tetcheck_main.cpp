@@ -384,8 +384,14 @@ int main(int argc, char** argv) {
     }
   }
   auto read = std::chrono::steady_clock::now();
-  std::vector<tetverify::CheckResult> results =
-      tetverify::verify_mesh(mesh, input_path.empty() && plc_path.empty() ? nullptr : &input, req);
+  std::vector<tetverify::CheckResult> results;
+  try {
+    results = tetverify::verify_mesh(mesh, input_path.empty() && plc_path.empty() ? nullptr : &input,
+                                     req);
+  } catch (const tetmesh::Error& e) {  // what cannot be verified (coordinates too large)
+    std::cerr << "tetcheck: " << e.what() << "\n";
+    return kExitUnreadable;
+  }
   auto done = std::chrono::steady_clock::now();
   if (timing) {
     std::cerr << "tetcheck: read " << std::chrono::duration<double>(read - start).count()

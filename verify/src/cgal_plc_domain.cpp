@@ -57,7 +57,9 @@ bool even(const std::array<int, 3>& t, int p, int q) {
 
 // Exact ray parity: +1 x strictly inside the closed surface made of these triangles, 0 on
 // one of them, -1 outside. Rays that graze an edge or vertex are retried in other directions.
-int side_of_shell(const Soup& s, const std::vector<int>& tris, const E3& x, double reach) {
+// `reach` (exact: for coordinates near the end of the double range it is past it) takes the
+// ray's far end out of the surface's bounding box.
+int side_of_shell(const Soup& s, const std::vector<int>& tris, const E3& x, const Epeck::FT& reach) {
   std::uint32_t seed = 12345;
   auto next = [&]() {
     seed = seed * 1664525u + 1013904223u;
@@ -67,7 +69,8 @@ int side_of_shell(const Soup& s, const std::vector<int>& tris, const E3& x, doub
     double dx = next(), dy = next(), dz = next();
     double n = std::max({std::fabs(dx), std::fabs(dy), std::fabs(dz)});
     if (n == 0) continue;
-    E3 y(x.x() + dx / n * reach, x.y() + dy / n * reach, x.z() + dz / n * reach);
+    E3 y(x.x() + Epeck::FT(dx / n) * reach, x.y() + Epeck::FT(dy / n) * reach,
+         x.z() + Epeck::FT(dz / n) * reach);
     bool degenerate = false;
     int crossings = 0;
     for (int t : tris) {
@@ -232,11 +235,12 @@ PlcDomain plc_domain(const std::vector<double>& xyz,
   double ignored_a, ignored_b;
   for (int sh = 0; sh < ns; ++sh) sign[sh] = compare_cone_volumes(oriented[sh], {}, &ignored_a, &ignored_b);
 
-  double reach = 1;
+  // Exact: in doubles the box's extent overflows for coordinates past half the double range.
+  Epeck::FT reach = 1;
   for (int i = 0; i < 3; ++i) {
     double lo = xyz[i], hi = xyz[i];
     for (int v = 0; v < np; ++v) lo = std::min(lo, xyz[3 * v + i]), hi = std::max(hi, xyz[3 * v + i]);
-    reach += hi - lo;
+    reach += Epeck::FT(hi) - Epeck::FT(lo);
   }
   reach *= 4;
   // The innermost positive shell strictly containing x, or -1 (the unbounded cell).

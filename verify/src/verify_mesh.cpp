@@ -2,6 +2,11 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+#include "tetmesh/error.h"
 
 #include "checks.h"
 
@@ -14,6 +19,25 @@ struct NamedCheck {
   CheckFunction run;
 };
 
+// Beyond this magnitude the checks' rounded measures (areas, volumes, Steiner bounds, in
+// doubles) and their interval filters (up to 8th powers of coordinates, e.g. radius-edge)
+// overflow: infinities, NaN (0 x inf) and wrong certain answers. Refused rather than guessed.
+constexpr double kLargestCoordinate = 1e30;
+
+void refuse_huge_coordinates(const std::vector<double>& xyz, const char* what, int first_number) {
+  for (std::size_t i = 0; i < xyz.size(); ++i)
+    if (std::fabs(xyz[i]) > kLargestCoordinate) {
+      char text[64];
+      std::snprintf(text, sizeof text, "%.17g", xyz[i]);
+      throw tetmesh::Error(tetmesh::ErrorKind::Input,
+                           std::string("coordinates too large to verify: ") + what + " " +
+                               std::to_string(static_cast<long long>(i / 3) + first_number) +
+                               " has coordinate " + text +
+                               " (the exact checks need |coordinates| <= 1e30, past which "
+                               "their rounded measures and filters overflow)");
+    }
+}
+
 }  // namespace
 
 std::vector<CheckResult> verify_mesh(const tetmesh::MeshData& mesh, const tetmesh::MeshData* input,
@@ -21,6 +45,8 @@ std::vector<CheckResult> verify_mesh(const tetmesh::MeshData& mesh, const tetmes
   if (input) check_input_plc(*input);
   CheckResult finite = check_finite_points(mesh, req.max_offenders);
   if (!finite.passed) return {finite};
+  refuse_huge_coordinates(mesh.points, "mesh point", mesh.first_number);
+  if (input) refuse_huge_coordinates(input->points, "input point", input->first_number);
   Context ctx(mesh, input, req);
   std::vector<CheckResult> out;
   auto wanted = [&req](const char* name) {

@@ -25,7 +25,9 @@
 //   positive tets; every tet must be positive.
 // Never throws for a broken mesh (that is a failed check; a mesh point that is not a finite
 // number gives the one failed check "coordinates"). Throws tetmesh::Error{Input} for an input
-// that refers to points it lacks or has non-finite coordinates, and std::bad_alloc.
+// that refers to points it lacks or has non-finite coordinates, for a mesh or input point with
+// a coordinate beyond 1e30 in magnitude ("coordinates too large to verify: ..."; the rounded
+// measures and interval filters would overflow), and std::bad_alloc.
 // PLC input: `input` has facets (polygons of point indices into input->points, facet holes),
 // optionally facet_markers, holes, regions and .var constraints. Mesh vertices are matched to
 // input points by exact coordinates, so the mesh may number its points differently.
