@@ -5,7 +5,6 @@
 #include <set>
 #include <utility>
 
-#include "plc/ear_clipping.h"
 #include "plc/facet_triangles.h"
 #include "plc/plc_text.h"
 #include "plc/projection.h"
@@ -19,8 +18,8 @@ using Edge = std::pair<int, int>;
 
 Edge edge_of(int a, int b) { return {std::min(a, b), std::max(a, b)}; }
 
-// The triangles (PLC vertex ids) of a facet of several polygons, holes or lower-dimensional
-// parts, triangulated together in its projection. `refuse` throws with the facet's name.
+// The triangles (PLC vertex ids) of the facet's polygons, holes and lower-dimensional parts,
+// triangulated together in its projection. `refuse` throws with the facet's name.
 template <class Refuse>
 std::vector<std::array<int, 3>> triangulate_together(const Plc& plc, const PlcFacet& facet,
                                                      const MergedPoints& merged,
@@ -99,13 +98,7 @@ void replace_by_triangles(const Plc& plc, const PlcFacet& facet, const MergedPoi
     throw Error(ErrorKind::Input, lead + " and cannot be cut into triangles: " + what +
                                       "; make it exactly planar");
   };
-  std::vector<std::array<int, 3>> triangles;
-  const bool one_polygon =
-      facet.polygons.size() == 1 && facet.polygons[0].size() >= 3 && facet.holes.empty();
-  if (one_polygon)
-    triangles = ear_clip(plc.points, facet.polygons[0], facet.drop_axis);
-  else
-    triangles = triangulate_together(plc, facet, merged, refuse);
+  const std::vector<std::array<int, 3>> triangles = triangulate_together(plc, facet, merged, refuse);
   if (triangles.empty()) refuse("no triangle is left");
   for (const auto& t : triangles) {
     PlcFacet piece;

@@ -1,12 +1,15 @@
 // A facet planar only within -T becomes the triangles of its triangulation, each exactly
 // planar (a facet of its own with the facet's marker and input number).
 //
-// One polygon without holes is cut by ear clipping. Anything else (several polygons, holes,
-// isolated points, segments) is triangulated together: triangulate_2d of the facet's graph in
-// the projection along its drop axis (the largest component of the normal of its plane
-// triple), so every polygon edge and segment is a union of triangle edges and every isolated
-// point inside the polygons a triangle corner. Projection is exact, so the triangles never
-// overlap in it, and lifted to their 3D corners they form a surface without self-intersection.
+// The facet's polygons, holes, isolated points and segments are triangulated together:
+// triangulate_2d (a constrained Delaunay triangulation) of the facet's graph in the projection
+// along its drop axis (the largest component of the normal of its plane triple), so every
+// polygon edge and segment is a union of triangle edges and every isolated point inside the
+// polygons a triangle corner. Projection is exact, so the triangles never overlap in it, and
+// lifted to their 3D corners they form a surface without self-intersection. Not ear clipping:
+// an ear cut at a corner of nearly 180 degrees is a needle whose long edge, a constraint,
+// passes almost through that corner, and conforming recovery then adds thousands of Steiner
+// points there (mpi.off with -T1e-6 ran past the -S budget).
 // A point left outside every polygon is no longer part of the facet (a loose point).
 #pragma once
 

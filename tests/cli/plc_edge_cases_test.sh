@@ -28,6 +28,17 @@ expect_rc 3 "-pT1e-10: the facet is beyond the tolerance"
 expect_err "$WORK/np.poly:33: facet 6 is not planar: point 11 is off the plane of points 5 7 6" \
   "-pT1e-10 names the facet and its line"
 
+# mpi.off is planar only within 1e-6: with -T1e-6 its 37 facets are cut into triangles. Ear
+# clipping cut needles there (corners of nearly 180 degrees) and recovery ran past the -S
+# budget; the constrained Delaunay cut meshes it.
+cp "$SRC/corpora/public/TetGenTests/cgal/mpi.off" "$WORK/mpi.off"
+run "$TETMESH" -pQT1e-6S20000 "$WORK/mpi.off"
+expect_rc 0 "-pT1e-6 mpi.off (facets planar only within 1e-6)"
+# (tetcheck --tolerance does not accept this mesh: its coverage test misses 2-3 of the bent
+# facets; -CC checks the mesh exactly against the triangles the facets were cut into.)
+run "$TETMESH" -pQCCT1e-6 "$WORK/mpi.off"
+expect_rc 0 "-pCCT1e-6 mpi.off"
+
 # An .off box whose top face (line 12, facet 1 from 0) has a corner 1e-3 off: refused at its line.
 printf '%s\n' OFF "8 6 0" "0 0 0" "1 0 0" "1 1 0" "0 1 0" "0 0 1" "1 0 1" "1 1 1" "0 1 1.001" \
   "4 0 3 2 1" "4 4 5 6 7" "4 0 1 5 4" "4 1 2 6 5" "4 2 3 7 6" "4 3 0 4 7" >"$WORK/lifted.off"

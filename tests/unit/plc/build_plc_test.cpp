@@ -262,8 +262,8 @@ TEST(BuildPlc, NearlyPlanarFacetBecomesItsTriangles) {
 }
 
 TEST(BuildPlc, NearlyPlanarLShapeIsCutIntoItsTriangles) {
-  // A non-convex hexagon (an L) in z = 0 with one corner raised 1e-13: ear clipping must not
-  // cut across the notch. The triangles' projected areas add up to the L's area, 3.
+  // A non-convex hexagon (an L) in z = 0 with one corner raised 1e-13: the cut must not go
+  // across the notch. The triangles' projected areas add up to the L's area, 3.
   MeshData m =
       one_facet({0, 0, 0, 2, 0, 0, 2, 1, 0, 1, 1, 1e-13, 1, 2, 0, 0, 2, 0}, {{0, 1, 2, 3, 4, 5}});
   Plc plc = build(m);
@@ -277,6 +277,17 @@ TEST(BuildPlc, NearlyPlanarLShapeIsCutIntoItsTriangles) {
   }
   EXPECT_DOUBLE_EQ(area, 3.0);
   EXPECT_EQ(plc.segments.size(), 9u);  // six sides and three diagonals
+}
+
+TEST(BuildPlc, NearlyPlanarFacetIsNotCutIntoNeedles) {
+  // A pentagon whose corner 3 turns by only 1e-3 rad (corner 2 raised 1e-12, so the facet is
+  // planar only within -T). An ear at corner 3 would be the needle 2-3-4, its long edge 2-4 a
+  // constraint 1e-3 from corner 3; the constrained Delaunay cut joins 3 to the far corners.
+  MeshData m = one_facet({0, 0, 0, 4, 0, 0, 4, 4, 1e-12, 2, 4.002, 0, 0, 4, 0}, {{0, 1, 2, 3, 4}});
+  Plc plc = build(m);
+  ASSERT_EQ(plc.facets.size(), 3u);
+  for (const Segment& s : plc.segments)
+    EXPECT_FALSE((s.a == 2 && s.b == 4) || (s.a == 4 && s.b == 2)) << "needle edge 2-4";
 }
 
 // The facets' triangles projected to z = 0: their total area, and whether any has `v` as a
