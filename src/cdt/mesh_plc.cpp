@@ -117,6 +117,25 @@ std::string offset_text(double offset, const plc::Plc& plc) {
          " ulp of " + io::c_number(largest, 'g', 3) + ")";
 }
 
+// Recovery places Steiner points at a + t (b - a) and compares points by their differences:
+// an extent beyond the largest double makes those infinite (a PLC spanning -1.47e308 to
+// 1.47e308 ran without end in insphere on infinite points). Refused up front instead.
+void refuse_overflowing_extent(const plc::Plc& plc) {
+  if (plc.num_vertices() == 0) return;
+  for (int k = 0; k < 3; ++k) {
+    double lo = plc.point(0)[k], hi = lo;
+    for (std::size_t v = 0; v < plc.num_vertices(); ++v) {
+      lo = std::min(lo, plc.point(static_cast<int>(v))[k]);
+      hi = std::max(hi, plc.point(static_cast<int>(v))[k]);
+    }
+    if (!std::isfinite(hi - lo))
+      throw Error(ErrorKind::Input, std::string("the PLC's ") + "xyz"[k] + " coordinates span " +
+                                        io::c_number(lo, 'g', 3) + " to " +
+                                        io::c_number(hi, 'g', 3) +
+                                        ", wider than the largest double; scale the input down");
+  }
+}
+
 // -Y: eight far corners around the PLC, so that no PLC face is on the convex hull and every
 // Steiner point -Y takes out again has tets on both sides (suppress_steiner.h). They lie
 // outside the domain, so no output tet uses them. The margin (1000 times the PLC's size) is cut
@@ -160,6 +179,7 @@ MeshData mesh_plc(const Options& options, const MeshData& in, const LogSink& log
   if (talk) log("Opening the PLC: checking facets and segments...");
   progress.begin("plc", 0);
   plc::Plc plc = plc::build_plc(in, options);
+  refuse_overflowing_extent(plc);
   const std::vector<plc::FacetTriangle> facet_triangles = plc::facet_triangles(plc);
   refuse_intersections(plc, facet_triangles);
   const std::size_t adopted = plc::adopt_loose_points(plc, facet_triangles);

@@ -39,6 +39,20 @@ expect_rc 0 "-pT1e-6 mpi.off (facets planar only within 1e-6)"
 run "$TETMESH" -pQCCT1e-6 "$WORK/mpi.off"
 expect_rc 0 "-pCCT1e-6 mpi.off"
 
+# A cube from -1.47e308 to 1.47e308: its extent overflows the double range, so recovery's
+# point differences would be infinite (it ran without end). Refused up front; at 5e307 it meshes.
+for h in 1.47e308 5e307; do
+  printf '%s\n' OFF "8 6 0" "-$h -$h -$h" "$h -$h -$h" "$h $h -$h" "-$h $h -$h" "-$h -$h $h" \
+    "$h -$h $h" "$h $h $h" "-$h $h $h" "4 0 3 2 1" "4 4 5 6 7" "4 0 1 5 4" "4 1 2 6 5" \
+    "4 2 3 7 6" "4 3 0 4 7" >"$WORK/huge$h.off"
+done
+run "$TETMESH" -pQ "$WORK/huge1.47e308.off"
+expect_rc 3 "-p on a cube whose extent overflows"
+expect_err "the PLC's x coordinates span -1.47e+308 to 1.47e+308, wider than the largest double" \
+  "-p names the overflowing extent"
+run "$TETMESH" -pQ "$WORK/huge5e307.off"
+expect_rc 0 "-p on a cube from -5e307 to 5e307"
+
 # An .off box whose top face (line 12, facet 1 from 0) has a corner 1e-3 off: refused at its line.
 printf '%s\n' OFF "8 6 0" "0 0 0" "1 0 0" "1 1 0" "0 1 0" "0 0 1" "1 0 1" "1 1 1" "0 1 1.001" \
   "4 0 3 2 1" "4 4 5 6 7" "4 0 1 5 4" "4 1 2 6 5" "4 2 3 7 6" "4 3 0 4 7" >"$WORK/lifted.off"
