@@ -39,23 +39,29 @@ struct Orientation {
   std::array<std::uint8_t, 3> flip{0, 0, 0};  // ... inverted when flip[j]
   std::uint8_t parity = 0;                    // Gray-code parity of the levels above
   // A distinct number below 1024 for each state (2 bits an axis, 1 a flip, 1 the parity).
-  unsigned code() const {
+  constexpr unsigned code() const {
     return static_cast<unsigned>(axis[0] | axis[1] << 2 | axis[2] << 4 | flip[0] << 6 |
                                  flip[1] << 7 | flip[2] << 8 | parity << 9);
   }
 };
 
+constexpr void swap_bytes(std::uint8_t& a, std::uint8_t& b) {  // std::swap is constexpr from C++20
+  const std::uint8_t t = a;
+  a = b;
+  b = t;
+}
+
 // One level of Skilling's algorithm. `octant` = x << 2 | y << 1 | z (the level's input bits);
 // returns the level's 3 key bits and updates `s` for the levels below.
-unsigned hilbert_level(Orientation& s, unsigned octant) {
-  unsigned v[3];
+constexpr unsigned hilbert_level(Orientation& s, unsigned octant) {
+  unsigned v[3] = {0, 0, 0};
   for (int j = 0; j < 3; ++j) v[j] = ((octant >> (2 - s.axis[j])) & 1u) ^ s.flip[j];
   for (int i = 0; i < 3; ++i) {
     if (v[i]) {
       s.flip[0] ^= 1;
     } else {
-      std::swap(s.axis[0], s.axis[i]);
-      std::swap(s.flip[0], s.flip[i]);
+      swap_bytes(s.axis[0], s.axis[i]);
+      swap_bytes(s.flip[0], s.flip[i]);
     }
   }
   const unsigned g0 = v[0], g1 = v[1] ^ v[0], g2 = v[2] ^ v[1] ^ v[0];  // Gray decode
@@ -66,48 +72,51 @@ unsigned hilbert_level(Orientation& s, unsigned octant) {
 
 // Entries are (next state << 6) | key bits, so (entry & ~63) | next input bits indexes the
 // next step directly. States are numbered in the order they are first reached from state 0.
+// Built at compile time (at run time it was most of a small -p run's instructions).
+constexpr int kMaxHilbertStates = 96;  // signed axis permutations (48) times the parity
 struct HilbertTable {
-  std::array<std::uint16_t, 8> first;  // one level from the start state (odd level counts)
-  std::vector<std::uint16_t> pair;     // two levels: [state * 64 + (octant_hi << 3 | octant_lo)]
+  std::array<std::uint16_t, 8> first{};  // one level from the start state (odd level counts)
+  // Two levels: [state * 64 + (octant_hi << 3 | octant_lo)].
+  std::array<std::uint16_t, 64 * kMaxHilbertStates> pair{};
+  int states = 0;
 };
 
-HilbertTable build_hilbert_table() {
-  std::vector<Orientation> states(1);
-  // State numbers by code, 0 = not reached yet (a linear search per step made building the
-  // table cost 3 million instructions, most of a small -p run).
-  std::array<std::uint16_t, 1024> number_of{};
+constexpr HilbertTable build_hilbert_table() {
+  std::array<Orientation, kMaxHilbertStates> states{};
+  int count = 1;
+  std::array<std::uint16_t, 1024> number_of{};  // state numbers by code, 0 = not reached yet
   number_of[states[0].code()] = 1;
+  HilbertTable t;
   auto number = [&](const Orientation& s) {
     std::uint16_t& n = number_of[s.code()];
     if (n == 0) {
-      states.push_back(s);
-      n = static_cast<std::uint16_t>(states.size());
+      states[static_cast<std::size_t>(count++)] = s;
+      n = static_cast<std::uint16_t>(count);
     }
     return static_cast<unsigned>(n - 1);
   };
-  HilbertTable t;
   for (unsigned o = 0; o < 8; ++o) {
     Orientation s;
     const unsigned digit = hilbert_level(s, o);
     t.first[o] = static_cast<std::uint16_t>(number(s) << 6 | digit);
   }
-  for (std::size_t k = 0; k < states.size(); ++k) {  // grows while new states appear
-    t.pair.resize(64 * (k + 1));
+  for (int k = 0; k < count; ++k) {  // count grows while new states appear
     for (unsigned o = 0; o < 64; ++o) {
-      Orientation s = states[k];
+      Orientation s = states[static_cast<std::size_t>(k)];
       const unsigned hi = hilbert_level(s, o >> 3);
       const unsigned lo = hilbert_level(s, o & 7u);
       const unsigned next = number(s);
-      t.pair[64 * k + o] = static_cast<std::uint16_t>(next << 6 | hi << 3 | lo);
+      t.pair[static_cast<std::size_t>(64 * k) + o] =
+          static_cast<std::uint16_t>(next << 6 | hi << 3 | lo);
     }
   }
+  t.states = count;
   return t;
 }
 
-const HilbertTable& hilbert_table() {
-  static const HilbertTable table = build_hilbert_table();
-  return table;
-}
+constexpr HilbertTable kHilbertTable = build_hilbert_table();
+
+const HilbertTable& hilbert_table() { return kHilbertTable; }
 
 // Spreads the low 21 bits of v to bits 0, 3, 6, ... (the usual "magic bits" interleave).
 inline std::uint64_t spread_bits(std::uint32_t v) {
