@@ -57,6 +57,13 @@ plc::Graph2d Recovery::facet_graph(int facet, const std::vector<VertexId>& verts
   const std::size_t f = static_cast<std::size_t>(facet);
   const plc::PlcFacet& pf = plc_.facets[f];
   plc::Graph2d graph;
+  graph.xy.reserve(2 * verts.size());
+  std::size_t chain_edges = 0;
+  for (int s : facet_segments_[f]) {
+    const std::size_t n = chains_[static_cast<std::size_t>(s)].size();
+    chain_edges += n > 0 ? n - 1 : 0;
+  }
+  graph.edges.reserve(2 * chain_edges);
   for (VertexId v : verts) {
     const plc::Point2 q = plc::drop_axis(mesh_.point(v), pf.drop_axis);
     graph.xy.push_back(q[0]);

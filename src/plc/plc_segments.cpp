@@ -41,6 +41,7 @@ std::vector<Segment> collect_segments(const std::vector<PlcFacet>& facets) {
         static_cast<std::uint32_t>(f);
   });
   std::vector<Segment> segments;
+  segments.reserve(num_edges);  // at most one per edge key
   for (std::size_t a = 0; a < static_cast<std::size_t>(num_vertices); ++a) {
     const auto first = keys.begin() + static_cast<std::ptrdiff_t>(start[a]);
     const auto last = keys.begin() + static_cast<std::ptrdiff_t>(start[a + 1]);
@@ -48,8 +49,11 @@ std::vector<Segment> collect_segments(const std::vector<PlcFacet>& facets) {
     for (auto it = first; it != last; ++it) {
       if (it != first && *it == *(it - 1)) continue;
       const int b = static_cast<int>(*it >> 32), f = static_cast<int>(*it & 0xffffffffu);
-      if (segments.empty() || segments.back().a != static_cast<int>(a) || segments.back().b != b)
+      if (segments.empty() || segments.back().a != static_cast<int>(a) ||
+          segments.back().b != b) {
         segments.push_back(Segment{static_cast<int>(a), b, {}});
+        segments.back().facets.reserve(2);  // most segments bound two facets
+      }
       segments.back().facets.push_back(f);
     }
   }
