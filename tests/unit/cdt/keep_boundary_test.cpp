@@ -138,16 +138,21 @@ TEST(KeepBoundary, HugeCoordinatesKeepTheEnclosingBoxFinite) {
       for (double x : out.points) EXPECT_TRUE(std::isfinite(x)) << s << " at " << scale;
     }
   }
+  // Spanning -1.5e308..1.5e308 its extent overflows (so do its facets' normals, to NaN, where
+  // plc::find_facet_plane once read before the points under ASan): refused up front.
   const PlcCase far = box_at(-1.5e308, 1.5e308);
-  // Its facets' normals overflow to NaN: plc::find_facet_plane read before the points (ASan).
   try {
-    const MeshData out = tetrahedralize("pQ", far.in);
-    EXPECT_TRUE(check_plc_mesh(far.in, out, far.expected).empty());
+    tetrahedralize("pQ", far.in);
+    ADD_FAILURE() << "-p meshed a box spanning -1.5e308..1.5e308";
   } catch (const Error& e) {
     EXPECT_EQ(e.kind(), ErrorKind::Input) << e.what();
+    EXPECT_NE(std::string(e.what()).find("wider than the largest double"), std::string::npos)
+        << e.what();
   }
+  // 1.2e308..1.5e308 has a finite extent but no room for -Y's box beyond it.
+  const PlcCase high = box_at(1.2e308, 1.5e308);
   try {
-    tetrahedralize("pQY", far.in);
+    tetrahedralize("pQY", high.in);
     ADD_FAILURE() << "-Y meshed a box reaching 1.5e308";
   } catch (const Error& e) {
     EXPECT_EQ(e.kind(), ErrorKind::Input) << e.what();
