@@ -8,6 +8,7 @@
 #include <set>
 #include <vector>
 
+#include "cdt/fill_polyhedron.h"
 #include "plc/projection.h"
 #include "tetmesh/error.h"
 
@@ -36,29 +37,6 @@ struct Fan {
 Tri reversed(const Tri& t) { return {t[1], t[0], t[2]}; }
 
 bool has_corner(const Tri& t, VertexId v) { return t[0] == v || t[1] == v || t[2] == v; }
-
-// Shape of a tet in doubles (descriptive only): 6V / (sum of squared edges)^(3/2).
-double shape(const double* const* q) {
-  double u[3], v[3], w[3];
-  for (int k = 0; k < 3; ++k) {
-    u[k] = q[1][k] - q[0][k];
-    v[k] = q[2][k] - q[0][k];
-    w[k] = q[3][k] - q[0][k];
-  }
-  const double six_v = u[0] * (v[1] * w[2] - v[2] * w[1]) - u[1] * (v[0] * w[2] - v[2] * w[0]) +
-                       u[2] * (v[0] * w[1] - v[1] * w[0]);
-  double edges = 0;
-  for (int i = 0; i < 4; ++i)
-    for (int j = i + 1; j < 4; ++j)
-      for (int k = 0; k < 3; ++k) edges += (q[i][k] - q[j][k]) * (q[i][k] - q[j][k]);
-  return std::fabs(six_v) / (edges * std::sqrt(edges));
-}
-
-double shape(const CdtMesh& mesh, const Tet& t) {
-  const double* q[4];
-  for (int k = 0; k < 4; ++k) q[k] = mesh.point(t[static_cast<std::size_t>(k)]);
-  return shape(q);
-}
 
 // Triangles covering the simple polygon `outline` (projected by dropping `axis`), taking at
 // each step the valid ear of best shape, but first any ear that is in `preferred` (sorted
@@ -217,6 +195,7 @@ std::vector<std::vector<Tri>> triangulations(const CdtMesh& mesh, const plc::Plc
 class Remover {
   static constexpr std::size_t kAlternatives = 16;  // triangulations kept per fan outline
   static constexpr std::size_t kCombinations = 64;  // combinations of them tried
+  static constexpr int kEars = 8;                   // ears peeled off a sector at most
 
  public:
   Remover(CdtMesh& mesh, const plc::Plc& plc, Recovery& recovery, VertexId p)
@@ -536,45 +515,48 @@ class Remover {
     for (const Tri& f : faces)
       if (has_corner(f, kGhost)) ghost = true;
     if (ghost) return fill_outside_hull(faces, tets, fresh, why);
+    // A cone from one of its own corners (the best shaped), else after peeling ears (flat
+    // pockets left by nearby interior points): no new point either way.
+    if (fill_by_corner_cone(mesh_, faces, fresh) || fill_by_ears_and_cone(mesh_, faces, kEars, fresh))
+      return true;
+    if (interior_) {
+      why = "no corner of its star sees the whole star";
+      return false;
+    }
+    // A new point that sees the whole sector, else one that sees what is left after ears.
+    std::vector<Tri> rest = faces;
+    std::vector<Tet> peeled;
+    for (int ears = 0; ears <= kEars; ++ears) {
+      if (fill_by_new_point(rest, tets, fresh, new_points)) {
+        fresh.insert(fresh.end(), peeled.begin(), peeled.end());
+        return true;
+      }
+      if (!peel_ear(mesh_, rest, peeled)) break;
+      if (rest.empty()) {
+        fresh.insert(fresh.end(), peeled.begin(), peeled.end());
+        return true;
+      }
+    }
+    why = "no point inside one part of its star sees that part's whole boundary";
+    return false;
+  }
 
+  // A new point q inside the sector (faces: its boundary; tets: its tets around p) that sees
+  // every face: its cone is appended to `fresh`, q to `new_points`.
+  bool fill_by_new_point(const std::vector<Tri>& faces, const std::vector<TetId>& tets,
+                         std::vector<Tet>& fresh, std::vector<std::array<double, 3>>& new_points) const {
     std::vector<VertexId> corners;
     for (const Tri& f : faces)
       for (VertexId v : f) corners.push_back(v);
     std::sort(corners.begin(), corners.end());
     corners.erase(std::unique(corners.begin(), corners.end()), corners.end());
-
-    // A cone from one of its own corners, the best shaped.
-    std::vector<Tet> best;
-    double best_shape = -1;
-    for (VertexId v : corners) {
-      bool ok = true;
-      for (const Tri& f : faces)
-        if (!has_corner(f, v) && orient(f, v) <= 0) {
-          ok = false;
-          break;
-        }
-      if (!ok) continue;
-      std::vector<Tet> cone;
-      double worst = 1e300;
-      for (const Tri& f : faces) {
-        if (has_corner(f, v)) continue;
-        cone.push_back({f[0], f[1], f[2], v});
-        worst = std::min(worst, shape(mesh_, cone.back()));
+    std::vector<Tri> fan_faces;
+    for (const Fan& fan : fans_)
+      for (const Tri& t : fan.triangles) {
+        Tri key = t;
+        std::sort(key.begin(), key.end());
+        fan_faces.push_back(key);
       }
-      if (worst > best_shape) {
-        best_shape = worst;
-        best = cone;
-      }
-    }
-    if (!best.empty()) {
-      fresh.insert(fresh.end(), best.begin(), best.end());
-      return true;
-    }
-
-    if (interior_) {
-      why = "no corner of its star sees the whole star";
-      return false;
-    }
     // A new point: p moved into the sector. The faces whose planes pass through or near p
     // bound where it can go: the new fan triangles (p was on them, up to rounding) and the
     // faces of slivers that p almost lies on. Directions: the sum of the fans' inward normals,
@@ -596,7 +578,9 @@ class Remover {
         if (len == 0) continue;
         const double* a = mesh_.point(faces[i][0]);
         const double h = std::fabs((pp[0] - a[0]) * n[0] + (pp[1] - a[1]) * n[1] + (pp[2] - a[2]) * n[2]) / len;
-        const bool fan_face = on_fan[i] != 0;
+        Tri key = faces[i];
+        std::sort(key.begin(), key.end());
+        const bool fan_face = std::find(fan_faces.begin(), fan_faces.end(), key) != fan_faces.end();
         if (fan_face || h <= reach * nearest)
           for (int k = 0; k < 3; ++k) dir[k] += n[k] / len;
       }
@@ -649,7 +633,6 @@ class Remover {
       for (const Tri& f : faces) fresh.push_back({f[0], f[1], f[2], id});
       return true;
     }
-    why = "no point inside one part of its star sees that part's whole boundary";
     return false;
   }
 
@@ -686,7 +669,7 @@ class Remover {
 
   double shape_with(const Tri& f, const double* apex) const {
     const double* q[4] = {mesh_.point(f[0]), mesh_.point(f[1]), mesh_.point(f[2]), apex};
-    return shape(q);
+    return tet_shape(q);
   }
 
   void normal(const Tri& t, double* n) const {

@@ -1,0 +1,251 @@
+#include "cdt/fill_polyhedron.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace tetmesh::cdt {
+namespace {
+
+bool has_corner(const FillTri& t, VertexId v) { return t[0] == v || t[1] == v || t[2] == v; }
+
+FillTri sorted(FillTri t) {
+  std::sort(t.begin(), t.end());
+  return t;
+}
+
+class Ears {
+ public:
+  Ears(const CdtMesh& mesh, const std::vector<FillTri>& faces) : mesh_(mesh), faces_(faces) {
+    for (const FillTri& f : faces)
+      for (int k = 0; k < 3; ++k) {
+        corners_.push_back(f[static_cast<std::size_t>(k)]);
+        VertexId u = f[static_cast<std::size_t>(k)], w = f[static_cast<std::size_t>((k + 1) % 3)];
+        if (u > w) std::swap(u, w);
+        edges_.push_back({u, w});
+      }
+    for (auto* list : {&corners_})
+      std::sort(list->begin(), list->end()), list->erase(std::unique(list->begin(), list->end()), list->end());
+    std::sort(edges_.begin(), edges_.end());
+    edges_.erase(std::unique(edges_.begin(), edges_.end()), edges_.end());
+  }
+
+  // Index pairs (i, j) of faces sharing edge f_i[k]-f_i[k+1] the other way round, with the
+  // angle between them at that edge, smallest first.
+  bool peel(std::vector<FillTri>& faces, std::vector<FillTet>& out) const {
+    struct Candidate {
+      double angle;
+      std::size_t i, j;
+      int k;
+    };
+    std::vector<Candidate> candidates;
+    for (std::size_t i = 0; i < faces_.size(); ++i)
+      for (int k = 0; k < 3; ++k) {
+        const VertexId a = faces_[i][static_cast<std::size_t>(k)];
+        const VertexId b = faces_[i][static_cast<std::size_t>((k + 1) % 3)];
+        for (std::size_t j = i + 1; j < faces_.size(); ++j)
+          for (int m = 0; m < 3; ++m)
+            if (faces_[j][static_cast<std::size_t>(m)] == b &&
+                faces_[j][static_cast<std::size_t>((m + 1) % 3)] == a) {
+              const VertexId c = faces_[i][static_cast<std::size_t>((k + 2) % 3)];
+              const VertexId d = faces_[j][static_cast<std::size_t>((m + 2) % 3)];
+              if (c != d) candidates.push_back({angle(a, b, c, d), i, j, k});
+            }
+      }
+    std::sort(candidates.begin(), candidates.end(),
+              [](const Candidate& x, const Candidate& y) { return x.angle < y.angle; });
+    for (const Candidate& e : candidates) {
+      const FillTri& f = faces_[e.i];
+      const VertexId a = f[static_cast<std::size_t>(e.k)], b = f[static_cast<std::size_t>((e.k + 1) % 3)];
+      const VertexId c = f[static_cast<std::size_t>((e.k + 2) % 3)];
+      VertexId d = -1;
+      for (VertexId v : faces_[e.j])
+        if (v != a && v != b) d = v;
+      const FillTet tet{f[0], f[1], f[2], d};
+      if (!inside(tet, a, b, c, d)) continue;
+      // The polyhedron left: the two faces go, the tet's faces a-c-d and b-c-d come in facing
+      // away from the tet (towards what is left), or cancel against a face already there.
+      std::vector<FillTri> rest;
+      for (std::size_t n = 0; n < faces_.size(); ++n)
+        if (n != e.i && n != e.j) rest.push_back(faces_[n]);
+      bool ok = true;
+      for (VertexId keep : {a, b}) {
+        const VertexId other = keep == a ? b : a;
+        FillTri t{keep, c, d};
+        if (orient(t, other) > 0) t = {c, keep, d};  // facing away from `other`: out of the tet
+        auto same = std::find_if(rest.begin(), rest.end(),
+                                 [&](const FillTri& r) { return sorted(r) == sorted(t); });
+        if (same == rest.end()) {
+          rest.push_back(t);
+        } else if (orient(*same, other) > 0) {
+          rest.erase(same);  // its reverse: the face between the tet and the rest vanishes
+        } else {
+          ok = false;  // the same face twice the same way: not a polyhedron any more
+        }
+      }
+      if (!ok) continue;
+      out.push_back(tet);
+      faces = rest;
+      return true;
+    }
+    return false;
+  }
+
+ private:
+  double orient(const FillTri& f, VertexId apex) const {
+    return delaunay::positive_orient(mesh_.point(f[0]), mesh_.point(f[1]), mesh_.point(f[2]),
+                                     mesh_.point(apex));
+  }
+  double orient(VertexId a, VertexId b, VertexId c, VertexId d) const { return orient({a, b, c}, d); }
+
+  // Angle at edge a-b between the half-planes towards c and towards d (doubles, for order).
+  double angle(VertexId a, VertexId b, VertexId c, VertexId d) const {
+    const double *pa = mesh_.point(a), *pb = mesh_.point(b);
+    double e[3], u[3], w[3], ee = 0, ue = 0, we = 0;
+    for (int k = 0; k < 3; ++k) {
+      e[k] = pb[k] - pa[k];
+      u[k] = mesh_.point(c)[k] - pa[k];
+      w[k] = mesh_.point(d)[k] - pa[k];
+      ee += e[k] * e[k];
+      ue += u[k] * e[k];
+      we += w[k] * e[k];
+    }
+    if (ee == 0) return 4;
+    double uu = 0, ww = 0, uw = 0;
+    for (int k = 0; k < 3; ++k) {
+      u[k] -= ue / ee * e[k];
+      w[k] -= we / ee * e[k];
+      uu += u[k] * u[k];
+      ww += w[k] * w[k];
+      uw += u[k] * w[k];
+    }
+    if (uu == 0 || ww == 0) return 4;
+    return std::acos(std::max(-1.0, std::min(1.0, uw / std::sqrt(uu * ww))));
+  }
+
+  // Segment u-w touches triangle t (closed sets; coplanar counts as touching).
+  bool touches(VertexId u, VertexId w, const FillTri& t) const {
+    const double ou = orient(t, u), ow = orient(t, w);
+    if ((ou > 0 && ow > 0) || (ou < 0 && ow < 0)) return false;
+    if (ou == 0 && ow == 0) return true;
+    const double s0 = orient(u, w, t[0], t[1]), s1 = orient(u, w, t[1], t[2]), s2 = orient(u, w, t[2], t[0]);
+    return (s0 >= 0 && s1 >= 0 && s2 >= 0) || (s0 <= 0 && s1 <= 0 && s2 <= 0);
+  }
+
+  // Tet a-b-c-d (faces a-b-c and b-a-d on the polyhedron) lies inside it, touching nothing else.
+  bool inside(const FillTet& tet, VertexId a, VertexId b, VertexId c, VertexId d) const {
+    if (orient(tet[0], tet[1], tet[2], tet[3]) <= 0) return false;
+    const FillTri fresh[2] = {{a, c, d}, {b, c, d}};
+    auto in_tet = [&](VertexId v) { return v == a || v == b || v == c || v == d; };
+    for (VertexId v : corners_) {
+      if (in_tet(v)) continue;
+      // In the closed tet: on the inner side of (or on) all four faces.
+      const double o0 = orient(tet[0], tet[1], tet[2], v), o1 = orient(tet[0], tet[3], tet[1], v);
+      const double o2 = orient(tet[1], tet[3], tet[2], v), o3 = orient(tet[2], tet[3], tet[0], v);
+      if (o0 >= 0 && o1 >= 0 && o2 >= 0 && o3 >= 0) return false;
+    }
+    const bool cd_known = std::binary_search(edges_.begin(), edges_.end(),
+                                             std::array<VertexId, 2>{std::min(c, d), std::max(c, d)});
+    for (const auto& e : edges_) {
+      for (const FillTri& t : fresh) {
+        const int shared = has_corner(t, e[0]) + has_corner(t, e[1]);
+        if (shared == 0 && touches(e[0], e[1], t)) return false;
+        // An edge from a corner of the new face lying in its plane may run inside it.
+        if (shared == 1) {
+          const VertexId far = has_corner(t, e[0]) ? e[1] : e[0];
+          if (orient(t, far) == 0) return false;
+        }
+      }
+    }
+    if (!cd_known)
+      for (const FillTri& f : faces_) {
+        const int shared = has_corner(f, c) + has_corner(f, d);
+        if (shared == 0 && touches(c, d, f)) return false;
+        if (shared == 1 && orient(f, has_corner(f, c) ? d : c) == 0) return false;
+      }
+    return true;
+  }
+
+  const CdtMesh& mesh_;
+  const std::vector<FillTri>& faces_;
+  std::vector<VertexId> corners_;
+  std::vector<std::array<VertexId, 2>> edges_;
+};
+
+}  // namespace
+
+double tet_shape(const double* const* q) {
+  double u[3], v[3], w[3];
+  for (int k = 0; k < 3; ++k) {
+    u[k] = q[1][k] - q[0][k];
+    v[k] = q[2][k] - q[0][k];
+    w[k] = q[3][k] - q[0][k];
+  }
+  const double six_v = u[0] * (v[1] * w[2] - v[2] * w[1]) - u[1] * (v[0] * w[2] - v[2] * w[0]) +
+                       u[2] * (v[0] * w[1] - v[1] * w[0]);
+  double edges = 0;
+  for (int i = 0; i < 4; ++i)
+    for (int j = i + 1; j < 4; ++j)
+      for (int k = 0; k < 3; ++k) edges += (q[i][k] - q[j][k]) * (q[i][k] - q[j][k]);
+  return std::fabs(six_v) / (edges * std::sqrt(edges));
+}
+
+double tet_shape(const CdtMesh& mesh, const FillTet& t) {
+  const double* q[4];
+  for (int k = 0; k < 4; ++k) q[k] = mesh.point(t[static_cast<std::size_t>(k)]);
+  return tet_shape(q);
+}
+
+bool fill_by_corner_cone(const CdtMesh& mesh, const std::vector<FillTri>& faces,
+                         std::vector<FillTet>& out) {
+  std::vector<VertexId> corners;
+  for (const FillTri& f : faces)
+    for (VertexId v : f) corners.push_back(v);
+  std::sort(corners.begin(), corners.end());
+  corners.erase(std::unique(corners.begin(), corners.end()), corners.end());
+  std::vector<FillTet> best;
+  double best_shape = -1;
+  for (VertexId v : corners) {
+    bool ok = true;
+    for (const FillTri& f : faces)
+      if (!has_corner(f, v) &&
+          delaunay::positive_orient(mesh.point(f[0]), mesh.point(f[1]), mesh.point(f[2]),
+                                    mesh.point(v)) <= 0) {
+        ok = false;
+        break;
+      }
+    if (!ok) continue;
+    std::vector<FillTet> cone;
+    double worst = 1e300;
+    for (const FillTri& f : faces) {
+      if (has_corner(f, v)) continue;
+      cone.push_back({f[0], f[1], f[2], v});
+      worst = std::min(worst, tet_shape(mesh, cone.back()));
+    }
+    if (worst > best_shape) {
+      best_shape = worst;
+      best = cone;
+    }
+  }
+  if (best.empty()) return false;
+  out.insert(out.end(), best.begin(), best.end());
+  return true;
+}
+
+bool peel_ear(const CdtMesh& mesh, std::vector<FillTri>& faces, std::vector<FillTet>& out) {
+  const std::vector<FillTri> current = faces;
+  return Ears(mesh, current).peel(faces, out);
+}
+
+bool fill_by_ears_and_cone(const CdtMesh& mesh, std::vector<FillTri> faces, int max_ears,
+                           std::vector<FillTet>& out) {
+  std::vector<FillTet> tets;
+  for (int ears = 0;; ++ears) {
+    if (faces.empty() || fill_by_corner_cone(mesh, faces, tets)) {
+      out.insert(out.end(), tets.begin(), tets.end());
+      return true;
+    }
+    if (ears == max_ears || !peel_ear(mesh, faces, tets)) return false;
+  }
+}
+
+}  // namespace tetmesh::cdt

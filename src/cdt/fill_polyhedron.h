@@ -1,0 +1,42 @@
+// Filling a small polyhedron with tets from its own corners (-Y, remove_boundary_vertex.h): the
+// polyhedron is a closed set of triangles, each oriented towards the inside (a tet built on a
+// face and an apex inside is positive).
+//  - A cone from one corner: every face without that corner, with the corner as apex.
+//  - An ear: two faces meeting at an edge a-b, (a, b, c) and (b, a, d), closed by the tet
+//    a-b-c-d when that tet is positive and nothing else of the polyhedron touches it (no other
+//    corner in it, no edge through its two new faces, no face crossed by its new edge c-d).
+//    Peeling it off leaves a smaller polyhedron. Flat pockets, where two faces almost coincide
+//    and no single point sees the whole polyhedron, are peeled this way.
+// Every decision is an exact orientation sign on the double coordinates.
+#pragma once
+
+#include <array>
+#include <vector>
+
+#include "cdt/cdt_mesh.h"
+
+namespace tetmesh::cdt {
+
+using FillTri = std::array<VertexId, 3>;
+using FillTet = std::array<VertexId, 4>;
+
+// Shape of a tet in doubles (descriptive only): 6V / (sum of squared edges)^(3/2).
+double tet_shape(const double* const* q);
+double tet_shape(const CdtMesh& mesh, const FillTet& t);
+
+// The best shaped cone (largest worst shape) from a corner of `faces`, appended to `out`;
+// false (out unchanged) when no corner sees every face it is not on.
+bool fill_by_corner_cone(const CdtMesh& mesh, const std::vector<FillTri>& faces,
+                         std::vector<FillTet>& out);
+
+// Peels the valid ear with the smallest angle at its edge: appends its tet to `out` and
+// replaces its two faces in `faces` by the tet's other two (a face that meets its reverse
+// cancels). False when no ear is valid.
+bool peel_ear(const CdtMesh& mesh, std::vector<FillTri>& faces, std::vector<FillTet>& out);
+
+// Corner cones, peeling ears while none fits (at most `max_ears`); appends the tets and
+// returns true when the whole polyhedron is filled.
+bool fill_by_ears_and_cone(const CdtMesh& mesh, std::vector<FillTri> faces, int max_ears,
+                           std::vector<FillTet>& out);
+
+}  // namespace tetmesh::cdt
