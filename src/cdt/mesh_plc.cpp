@@ -206,11 +206,14 @@ MeshData mesh_plc(const Options& options, const MeshData& in, const LogSink& log
                                            options.no_boundary_split);
     // The interior points that replaced them sit close to the facets: flip towards Delaunay.
     if (suppressed.from_segments + suppressed.from_facets > 0) {
-      // Flips change the stars of the interior points: try them again after each round.
-      for (int round = 0; round < 4; ++round) {
-        const FlipStats f = restore_delaunay(mesh, recovery.segment_chains());
+      // Flips change the stars of the interior points: try them again after each round, and
+      // flip once more after the last removal.
+      for (int round = 0; round < 5; ++round) {
+        const FlipStats f = restore_delaunay(mesh, recovery.segment_chains(), true);
         suppress_flips.flips23 += f.flips23;
         suppress_flips.flips32 += f.flips32;
+        suppress_flips.flips44 += f.flips44;
+        if (round == 4) break;
         const std::size_t gone =
             remove_added_interior_points(mesh, plc, recovery, suppressed.first_added);
         suppressed.volume_removed += gone;
@@ -308,7 +311,8 @@ MeshData mesh_plc(const Options& options, const MeshData& in, const LogSink& log
           std::to_string(suppressed.volume_points) + " points put off the boundary instead (" +
           std::to_string(suppressed.volume_removed) + " removed again, " +
           std::to_string(in_volume) + " inside the domain), then " +
-          std::to_string(suppress_flips.flips23 + suppress_flips.flips32) + " flips");
+          std::to_string(suppress_flips.flips23 + suppress_flips.flips32 + suppress_flips.flips44) +
+          " flips (" + std::to_string(suppress_flips.flips44) + " of them 4-4)");
     if (options.insert_points)
       log("  Added points (-i): " + std::to_string(extra.inserted) + " inserted, " +
           std::to_string(extra.outside) + " outside the domain, " +

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "cdt/fill_polyhedron.h"
+#include "cdt/outline_triangulation.h"
 #include "plc/projection.h"
 #include "tetmesh/error.h"
 
@@ -37,160 +38,6 @@ struct Fan {
 Tri reversed(const Tri& t) { return {t[1], t[0], t[2]}; }
 
 bool has_corner(const Tri& t, VertexId v) { return t[0] == v || t[1] == v || t[2] == v; }
-
-// Triangles covering the simple polygon `outline` (projected by dropping `axis`), taking at
-// each step the valid ear of best shape, but first any ear that is in `preferred` (sorted
-// corners). Exact orient2d decides what is an ear, except that three points of one segment
-// count as collinear; empty when no ear is found.
-// True when a, b and c all lie on one PLC segment (its endpoints or its Steiner points): they
-// are collinear by construction, though rounding may have moved a Steiner point off the line.
-bool on_one_segment(const CdtMesh& mesh, const plc::Plc& plc, VertexId a, VertexId b, VertexId c) {
-  int segment = -1;
-  for (VertexId v : {a, b, c})
-    if (mesh.kind(v) == PointKind::OnSegment) segment = mesh.owner(v);
-  if (segment < 0) return false;
-  const plc::Segment& s = plc.segments[static_cast<std::size_t>(segment)];
-  for (VertexId v : {a, b, c}) {
-    const bool on = mesh.kind(v) == PointKind::OnSegment ? mesh.owner(v) == segment
-                                                         : (v == s.a || v == s.b);
-    if (!on) return false;
-  }
-  return true;
-}
-
-std::vector<Tri> best_ear_triangulation(const CdtMesh& mesh, const plc::Plc& plc,
-                                        const std::vector<VertexId>& outline, int axis,
-                                        const std::set<Tri>& preferred) {
-  std::vector<VertexId> ring = outline;
-  auto orient = [&](VertexId a, VertexId b, VertexId c) {
-    if (on_one_segment(mesh, plc, a, b, c)) return 0.0;
-    return plc::orient2d_dropped(mesh.point(a), mesh.point(b), mesh.point(c), axis);
-  };
-  std::size_t low = 0;
-  for (std::size_t i = 1; i < ring.size(); ++i)
-    if (plc::drop_axis(mesh.point(ring[i]), axis) < plc::drop_axis(mesh.point(ring[low]), axis))
-      low = i;
-  const std::size_t n0 = ring.size();
-  const double turn = orient(ring[(low + n0 - 1) % n0], ring[low], ring[(low + 1) % n0]);
-  if (turn == 0) return {};
-  const double ccw = turn > 0 ? 1 : -1;
-  auto triangle_shape = [&](VertexId a, VertexId b, VertexId c) {
-    const double* p[3] = {mesh.point(a), mesh.point(b), mesh.point(c)};
-    double u[3], v[3], edges = 0;
-    for (int k = 0; k < 3; ++k) {
-      u[k] = p[1][k] - p[0][k];
-      v[k] = p[2][k] - p[0][k];
-    }
-    const double n[3] = {u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2],
-                         u[0] * v[1] - u[1] * v[0]};
-    for (int i = 0; i < 3; ++i)
-      for (int k = 0; k < 3; ++k) edges += (p[i][k] - p[(i + 1) % 3][k]) * (p[i][k] - p[(i + 1) % 3][k]);
-    return std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]) / edges;
-  };
-  std::vector<Tri> triangles;
-  while (ring.size() > 3) {
-    const std::size_t n = ring.size();
-    std::size_t best = n;
-    double best_shape = -1;
-    for (std::size_t k = 0; k < n; ++k) {
-      const VertexId a = ring[(k + n - 1) % n], b = ring[k], c = ring[(k + 1) % n];
-      if (orient(a, b, c) * ccw <= 0) continue;
-      bool empty = true;
-      for (std::size_t m = 0; m < n && empty; ++m) {
-        const VertexId d = ring[m];
-        if (d == a || d == b || d == c) continue;
-        empty = !(orient(a, b, d) * ccw >= 0 && orient(b, c, d) * ccw >= 0 &&
-                  orient(c, a, d) * ccw >= 0);
-      }
-      if (!empty) continue;
-      // Never leave a flat remainder (its corners all on one line): no ear would end it.
-      bool flat_rest = true;
-      for (std::size_t m = 0; m + 2 < n && flat_rest; ++m) {
-        const std::size_t i0 = (k + 1 + m) % n, i1 = (k + 2 + m) % n, i2 = (k + 3 + m) % n;
-        if (i0 == k || i1 == k || i2 == k) continue;
-        flat_rest = orient(ring[i0], ring[i1], ring[i2]) == 0;
-      }
-      if (flat_rest) continue;
-      Tri key{a, b, c};
-      std::sort(key.begin(), key.end());
-      const double s = preferred.count(key) ? 1e300 : triangle_shape(a, b, c);
-      if (s > best_shape) {
-        best_shape = s;
-        best = k;
-      }
-    }
-    if (best == n) return {};
-    triangles.push_back({ring[(best + n - 1) % n], ring[best], ring[(best + 1) % n]});
-    ring.erase(ring.begin() + static_cast<std::ptrdiff_t>(best));
-  }
-  if (orient(ring[0], ring[1], ring[2]) * ccw <= 0) return {};
-  triangles.push_back({ring[0], ring[1], ring[2]});
-  return triangles;
-}
-
-// Up to `limit` triangulations of the simple polygon `outline` in the projection that drops
-// `axis` (same orientation rules as best_ear_triangulation), for the search in Remover::run().
-std::vector<std::vector<Tri>> triangulations(const CdtMesh& mesh, const plc::Plc& plc,
-                                             const std::vector<VertexId>& ring, int axis,
-                                             std::size_t limit) {
-  const std::size_t n = ring.size();
-  auto orient = [&](VertexId a, VertexId b, VertexId c) {
-    if (on_one_segment(mesh, plc, a, b, c)) return 0.0;
-    return plc::orient2d_dropped(mesh.point(a), mesh.point(b), mesh.point(c), axis);
-  };
-  std::size_t low = 0;
-  for (std::size_t i = 1; i < n; ++i)
-    if (plc::drop_axis(mesh.point(ring[i]), axis) < plc::drop_axis(mesh.point(ring[low]), axis)) low = i;
-  const double turn = orient(ring[(low + n - 1) % n], ring[low], ring[(low + 1) % n]);
-  if (turn == 0) return {};
-  const double ccw = turn > 0 ? 1 : -1;
-  // Segments u-v and a-b cross at a point inside both (exact; shared ends do not count).
-  auto cross = [&](VertexId u, VertexId v, VertexId a, VertexId b) {
-    if (u == a || u == b || v == a || v == b) return false;
-    const double o1 = orient(u, v, a), o2 = orient(u, v, b), o3 = orient(a, b, u), o4 = orient(a, b, v);
-    return o1 * o2 < 0 && o3 * o4 < 0;
-  };
-  auto valid = [&](std::size_t i, std::size_t k, std::size_t j) {
-    const VertexId a = ring[i], b = ring[k], c = ring[j];
-    if (orient(a, b, c) * ccw <= 0) return false;
-    for (std::size_t m = 0; m < n; ++m) {
-      const VertexId d = ring[m];
-      if (d == a || d == b || d == c) continue;
-      if (orient(a, b, d) * ccw >= 0 && orient(b, c, d) * ccw >= 0 && orient(c, a, d) * ccw >= 0)
-        return false;
-      const VertexId e = ring[(m + 1) % n];
-      if (cross(d, e, a, b) || cross(d, e, b, c) || cross(d, e, c, a)) return false;
-    }
-    return true;
-  };
-  std::map<std::pair<std::size_t, std::size_t>, std::vector<std::vector<Tri>>> memo;
-  std::function<const std::vector<std::vector<Tri>>&(std::size_t, std::size_t)> solve =
-      [&](std::size_t i, std::size_t j) -> const std::vector<std::vector<Tri>>& {
-    auto key = std::make_pair(i, j);
-    auto it = memo.find(key);
-    if (it != memo.end()) return it->second;
-    std::vector<std::vector<Tri>> out;
-    if (j == i + 1) {
-      out.push_back({});
-    } else {
-      for (std::size_t k = i + 1; k < j && out.size() < limit; ++k) {
-        if (!valid(i, k, j)) continue;
-        const auto left = solve(i, k);
-        const auto right = solve(k, j);
-        for (const auto& l : left)
-          for (const auto& r : right) {
-            if (out.size() >= limit) break;
-            std::vector<Tri> t = l;
-            t.insert(t.end(), r.begin(), r.end());
-            t.push_back({ring[i], ring[k], ring[j]});
-            out.push_back(std::move(t));
-          }
-      }
-    }
-    return memo[key] = std::move(out);
-  };
-  return solve(0, n - 1);
-}
 
 class Remover {
   static constexpr std::size_t kAlternatives = 16;  // triangulations kept per fan outline
@@ -517,26 +364,30 @@ class Remover {
     if (ghost) return fill_outside_hull(faces, tets, fresh, why);
     // A cone from one of its own corners (the best shaped), else after peeling ears (flat
     // pockets left by nearby interior points): no new point either way.
-    if (fill_by_corner_cone(mesh_, faces, fresh) || fill_by_ears_and_cone(mesh_, faces, kEars, fresh))
-      return true;
+    if (fill_by_corner_cone(mesh_, faces, fresh)) return true;
+    std::vector<std::vector<Tri>> rests{faces};  // what is left after 0, 1, 2... ears
+    std::vector<std::vector<Tet>> peeled{{}};
+    for (int ears = 1; ears <= kEars; ++ears) {
+      std::vector<Tri> rest = rests.back();
+      std::vector<Tet> tets_so_far = peeled.back();
+      if (!peel_ear(mesh_, rest, tets_so_far)) break;
+      if (rest.empty() || fill_by_corner_cone(mesh_, rest, tets_so_far)) {
+        fresh.insert(fresh.end(), tets_so_far.begin(), tets_so_far.end());
+        return true;
+      }
+      rests.push_back(std::move(rest));
+      peeled.push_back(std::move(tets_so_far));
+    }
     if (interior_) {
       why = "no corner of its star sees the whole star";
       return false;
     }
     // A new point that sees the whole sector, else one that sees what is left after ears.
-    std::vector<Tri> rest = faces;
-    std::vector<Tet> peeled;
-    for (int ears = 0; ears <= kEars; ++ears) {
-      if (fill_by_new_point(rest, tets, fresh, new_points)) {
-        fresh.insert(fresh.end(), peeled.begin(), peeled.end());
+    for (std::size_t k = 0; k < rests.size(); ++k)
+      if (fill_by_new_point(rests[k], tets, fresh, new_points)) {
+        fresh.insert(fresh.end(), peeled[k].begin(), peeled[k].end());
         return true;
       }
-      if (!peel_ear(mesh_, rest, peeled)) break;
-      if (rest.empty()) {
-        fresh.insert(fresh.end(), peeled.begin(), peeled.end());
-        return true;
-      }
-    }
     why = "no point inside one part of its star sees that part's whole boundary";
     return false;
   }

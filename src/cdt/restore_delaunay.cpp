@@ -16,7 +16,8 @@ bool has(const VertexId* c, VertexId v) { return c[0] == v || c[1] == v || c[2] 
 
 class Flipper {
  public:
-  Flipper(CdtMesh& mesh, const std::vector<std::vector<VertexId>>& chains) : mesh_(mesh) {
+  Flipper(CdtMesh& mesh, const std::vector<std::vector<VertexId>>& chains, bool flips44)
+      : mesh_(mesh), flips44_(flips44) {
     for (const auto& chain : chains)
       for (std::size_t i = 0; i + 1 < chain.size(); ++i)
         subsegments_.insert(edge_key(chain[i], chain[i + 1]));
@@ -64,12 +65,13 @@ class Flipper {
     // 2-3: t with one face corner replaced by e, for each of the three.
     std::array<VertexId, 4> base{c[0], c[1], c[2], c[3]};
     std::vector<std::array<VertexId, 4>> three;
-    int reflex = -1;
+    int reflex = -1, flat = -1;
     for (int k = 0; k < 3; ++k) {
       std::array<VertexId, 4> n = base;
       n[static_cast<std::size_t>(kFaceCorners[f][k])] = e;
       const double o = orient(n);
       if (o <= 0 && reflex < 0) reflex = o < 0 ? k : 3;  // 3: flat, no simple flip
+      if (o == 0 && flat < 0) flat = k;
       three.push_back(n);
     }
     if (reflex < 0) {
@@ -78,6 +80,7 @@ class Flipper {
       return true;
     }
     if (reflex == 3) {
+      if (flips44_ && flat >= 0 && try_flip44(t, u, f, flat, d, e)) return true;
       ++stats_.stuck;
       return false;
     }
@@ -127,7 +130,51 @@ class Flipper {
     return true;
   }
 
+  // 4-4: d, e and the face edge a-b opposite corner `flat` are coplanar, a-b has four tets
+  // around it (t, u and two across the plane a-b-d-e, with apex y), and d-e crosses a-b: a-b
+  // is replaced by d-e. e lies inside the circle of a, b, d in that plane, so the tets across
+  // it are not Delaunay either.
+  bool try_flip44(TetId t, TetId u, int f, int flat, VertexId d, VertexId e) {
+    const delaunay::TetMesh& m = mesh_.tets();
+    const VertexId* c = m.vertices(t);
+    const VertexId x = c[kFaceCorners[f][flat]];
+    const VertexId a = c[kFaceCorners[f][(flat + 1) % 3]];
+    const VertexId b = c[kFaceCorners[f][(flat + 2) % 3]];
+    if (subsegments_.count(edge_key(a, b))) return false;
+    const std::vector<TetId> ring = mesh_.star_of_edge(a, b);
+    if (ring.size() != 4) return false;
+    std::vector<TetId> across;
+    for (TetId r : ring)
+      if (r != t && r != u) across.push_back(r);
+    if (across.size() != 2) return false;
+    VertexId y = -1;
+    for (TetId r : ring) {
+      if (m.is_ghost(r)) return false;
+      const VertexId* rc = m.vertices(r);
+      for (int k = 0; k < 4; ++k) {
+        if (rc[k] == a || rc[k] == b) continue;
+        if (mesh_.face_mark(face_handle(r, k)) != kNoSubface) return false;
+        if (r != t && r != u && rc[k] != d && rc[k] != e) y = rc[k];
+      }
+    }
+    if (y < 0 || y == x) return false;
+    for (TetId r : across)
+      if (!has(m.vertices(r), y) || !(has(m.vertices(r), d) || has(m.vertices(r), e))) return false;
+    std::array<std::array<VertexId, 4>, 4> four = {{{d, e, x, a}, {d, e, x, b}, {d, e, y, a}, {d, e, y, b}}};
+    double o[4];
+    for (int k = 0; k < 4; ++k) o[k] = orient(four[static_cast<std::size_t>(k)]);
+    // a and b on either side of the plane d-e-x (and of d-e-y), x and y on either side of a-b-d-e.
+    if (!(o[0] * o[1] < 0 && o[2] * o[3] < 0 && o[0] * o[2] < 0)) return false;
+    for (int k = 0; k < 4; ++k)
+      if (o[k] < 0) std::swap(four[static_cast<std::size_t>(k)][0], four[static_cast<std::size_t>(k)][1]);
+    for (TetId n : mesh_.replace_tets({t, u, across[0], across[1]}, {four[0], four[1], four[2], four[3]}))
+      push_faces(n);
+    ++stats_.flips44;
+    return true;
+  }
+
   CdtMesh& mesh_;
+  const bool flips44_;
   std::unordered_set<std::uint64_t> subsegments_;
   std::vector<FaceHandle> stack_;
   FlipStats stats_;
@@ -135,8 +182,9 @@ class Flipper {
 
 }  // namespace
 
-FlipStats restore_delaunay(CdtMesh& mesh, const std::vector<std::vector<VertexId>>& chains) {
-  return Flipper(mesh, chains).run();
+FlipStats restore_delaunay(CdtMesh& mesh, const std::vector<std::vector<VertexId>>& chains,
+                           bool flips44) {
+  return Flipper(mesh, chains, flips44).run();
 }
 
 }  // namespace tetmesh::cdt

@@ -17,11 +17,14 @@
 namespace tetmesh::cdt {
 
 struct FlipStats {
-  std::size_t flips23 = 0, flips32 = 0;
+  std::size_t flips23 = 0, flips32 = 0, flips44 = 0;
   std::size_t stuck = 0;  // non-Delaunay faces seen that no flip could remove at the time
 };
 
 // segment_chains: the vertex chain of every segment (their consecutive pairs are subsegments).
-FlipStats restore_delaunay(CdtMesh& mesh, const std::vector<std::vector<VertexId>>& segment_chains);
+// flips44: also 4-4 flips, where the two tets and an edge of their face are coplanar with the
+// apexes (used after -Y's removals; plain -p keeps the 2-3 and 3-2 flips only).
+FlipStats restore_delaunay(CdtMesh& mesh, const std::vector<std::vector<VertexId>>& segment_chains,
+                           bool flips44 = false);
 
 }  // namespace tetmesh::cdt
