@@ -86,6 +86,9 @@ TEST(SteinerAttributes, InteriorPointsOfMinusYAreInterpolated) {
   check_interpolation(comb(10, 0.01, 0.8), "pVYY", n);
   check_interpolation(wedge_fan(5, 2.0, 1.5), "pVYY", n);
   check_interpolation(star_polyhedron(r, 3, 0.5, 200), "pVY", n);
+  // Twisted prisms (Schoenhardt, Rambau) have no tetrahedralization without a Steiner point, so
+  // each keeps one inside however well -Y re-fills (ears left the cases above only 2).
+  for (int sides : {5, 6, 8}) check_interpolation(twisted_prism(sides, 35), "pVY", n);
   EXPECT_GE(n.in_volume, 5) << "too few interior Steiner points to test";
 }
 
