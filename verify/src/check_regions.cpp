@@ -66,7 +66,8 @@ CheckResult check_regions(Context& ctx) {
   long long wrong = 0;
   for (std::size_t t = 0; t < m.num_tets(); ++t) {
     int c = plc.component[t];
-    if (c < 0 || attr(t) == expected[c]) continue;
+    // A sliver flat on an interior facet is on both regions' side of it.
+    if (c < 0 || attr(t) == expected[c] || plc.flat_on_facet[t]) continue;
     ++wrong;
     out.tet(ctx, t,
             "attribute " + number_text(attr(t), 17) + ", but its region has attribute " +

@@ -303,6 +303,7 @@ PlcFacets build_plc_facets(Context& ctx) {
   const FacetGrid grid(reach);
   const MeshTopology& topo = ctx.topology();
   out.face_facet.assign(topo.partner.size(), kNoFacet);
+  out.flat_on_facet.assign(mesh.num_tets(), 0);
   out.covered_area.assign(nf, 0);
   out.inexact.assign(nf, 0);
   // Whether vertex x is on facet f's plane: exactly, or within the bound when it may be off:
@@ -364,6 +365,7 @@ PlcFacets build_plc_facets(Context& ctx) {
       double d = 0;
       if (holder.near_plane(ctx.point(apex), out.steiner[apex] ? out.bound : 0, &d)) {
         ++out.faces_over_flat_tets;
+        out.flat_on_facet[static_cast<std::size_t>(upper / 4)] = 1;
         continue;
       }
     }
@@ -430,12 +432,13 @@ PlcFacets build_plc_facets(Context& ctx) {
     }
   find_merged_facets(ctx, out);
 
-  // Regions: flood fill across faces on no facet.
+  // Regions: flood fill across faces on no facet, and from a tet of volume onto the slivers
+  // flat on a facet beside it (both their big faces are on the facet within the bound, so
+  // they would be regions of their own). Slivers seed a region only when nothing reaches them.
   const std::size_t nt = mesh.num_tets();
   out.component.assign(nt, -1);
   std::vector<int> stack;
-  for (std::size_t seed = 0; seed < nt; ++seed) {
-    if (out.component[seed] >= 0 || ctx.tet_sign[seed] <= 0) continue;
+  auto fill = [&](std::size_t seed) {
     out.component[seed] = out.num_components;
     stack.push_back(static_cast<int>(seed));
     while (!stack.empty()) {
@@ -443,15 +446,20 @@ PlcFacets build_plc_facets(Context& ctx) {
       stack.pop_back();
       for (int k = 0; k < 4; ++k) {
         int tf = 4 * t + k, p = topo.partner[tf];
-        if (p < 0 || out.is_constraint(tf)) continue;
+        if (p < 0) continue;
         int u = p / 4;
+        if (out.is_constraint(tf) && !out.flat_on_facet[u]) continue;  // into slivers only
         if (out.component[u] >= 0 || ctx.tet_sign[u] <= 0) continue;
         out.component[u] = out.num_components;
         stack.push_back(u);
       }
     }
     ++out.num_components;
-  }
+  };
+  for (int slivers = 0; slivers < 2; ++slivers)
+    for (std::size_t seed = 0; seed < nt; ++seed)
+      if (out.component[seed] < 0 && ctx.tet_sign[seed] > 0 && out.flat_on_facet[seed] == slivers)
+        fill(seed);
   for (std::size_t r = 0; r < input.num_regions(); ++r)
     out.region_tets.push_back(locate(ctx, &input.regions[5 * r]));
   for (std::size_t h = 0; h < input.num_holes(); ++h)

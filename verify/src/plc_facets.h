@@ -68,6 +68,9 @@ struct PlcFacets {
   // points to has all four corners on the facet (within the Steiner bound). Rounded Steiner
   // points make such slivers; their faces lie over the same part of the facet twice.
   long long faces_over_flat_tets = 0;
+  // Per tet: 1 for such a sliver. It is no region of its own: the flood fill below takes it
+  // into the first region that reaches it, across a facet face or not.
+  std::vector<char> flat_on_facet;
   // The PLC's domain from the facets alone (plc_domain.h); problem set when not computable.
   exact::PlcDomain domain;
   long long facet_triangles = 0;
@@ -91,7 +94,8 @@ struct PlcFacets {
   std::vector<Segment> segments;
 
   // Per tet: its region, the component of tets connected across faces that lie on no facet
-  // (numbered in order of the first tet); -1 for tets that are not positive.
+  // (numbered in order of the first tet; slivers flat on a facet join a neighbour's);
+  // -1 for tets that are not positive.
   std::vector<int> component;
   int num_components = 0;
   // Per input region point / hole point: the positive tets whose closure contains it.

@@ -228,4 +228,25 @@ TEST(verify_coplanar, steiner_slivers_flat_on_a_facet_are_counted_once) {
   EXPECT_GT(result(r, "conformity").count("faces_over_flat_tets"), 0);
 }
 
+TEST(verify_coplanar, steiner_slivers_flat_on_a_facet_are_no_region_of_their_own) {
+  REQUIRE_TETMESH();
+  // anchor.off -pAA (tools/switch_sweep): one region, attribute 1 everywhere (as tetgen -pAA);
+  // 27 slivers flat on boundary facets had both big faces on a facet and were counted as
+  // regions sharing attribute 1, failing -AA's distinct attributes.
+  std::string dir = temp_dir();
+  std::filesystem::copy_file(
+      std::string(TETMESH_SOURCE_DIR) + "/corpora/public/TetGenTests/cgal/anchor.off",
+      dir + "/anchor.off");
+  tetmesh::MeshData plc, mesh = run_tetmesh(dir, "anchor.off", "pAAn");
+  tetmesh::io::read_off(dir + "/anchor.off", plc);
+  std::filesystem::remove_all(dir);
+  tetverify::VerifyRequest req = request(true);
+  req.regions = true;
+  req.region_attribute_mode = 2;
+  auto r = tetverify::verify_mesh(mesh, &plc, req);
+  EXPECT_TRUE(tetverify::all_passed(r)) << failed_names(r) << "\n" << tetverify::to_text(r, 0);
+  EXPECT_GT(result(r, "conformity").count("faces_over_flat_tets"), 0);
+  EXPECT_EQ(result(r, "regions").count("regions"), 1);
+}
+
 }  // namespace
