@@ -79,12 +79,19 @@ def read_table(path, columns_of_header):
     return header, body
 
 
-def read_mesh_files(base, flags):
-    """Reads base.node/.ele/.face/.edge/.neigh as written; returns a dict and problems."""
+def read_mesh_files(base, flags, written):
+    """Reads base.node/.ele/.face/.edge/.neigh among the `written` file names; returns a dict
+    and problems. -d's .face keeps its markers whatever -B says."""
     mesh, problems = {}, []
     markers_expected = "B" not in flags
+    face_markers_expected = markers_expected or "d" in flags
+    names = {os.path.basename(n) for n in written}
+
+    def exists(path):
+        return os.path.basename(path) in names and os.path.exists(path)
+
     try:
-        if os.path.exists(base + ".node"):
+        if exists(base + ".node"):
             h, rows = read_table(base + ".node", lambda h: 4 + h[2] + h[3])
             if markers_expected != (h[3] == 1):
                 problems.append(".node: %d marker columns with%s -B" % (
@@ -92,7 +99,7 @@ def read_mesh_files(base, flags):
             mesh["first"] = int(rows[0][0]) if rows else None
             mesh["ids"] = [int(r[0]) for r in rows]
             mesh["points"] = [tuple(float(v) for v in r[1:4]) for r in rows]
-        if os.path.exists(base + ".ele"):
+        if exists(base + ".ele"):
             h, rows = read_table(base + ".ele", lambda h: 1 + h[1] + h[2])
             corners = 10 if "o2" in flags else 4
             if h[1] != corners:
@@ -104,17 +111,17 @@ def read_mesh_files(base, flags):
             mesh["tet_ids"] = [int(r[0]) for r in rows]
             if attributes and h[2]:
                 mesh["attributes"] = [float(r[1 + h[1]]) for r in rows]
-        if os.path.exists(base + ".face"):
+        if exists(base + ".face"):
             h, rows = read_table(base + ".face", lambda h: 4 + h[1])
-            if markers_expected != (h[1] == 1):
+            if face_markers_expected != (h[1] == 1):
                 problems.append(".face: %d marker columns with%s -B" % (
-                    h[1], "" if not markers_expected else "out"))
+                    h[1], "" if not face_markers_expected else "out"))
             mesh["faces"] = [[int(v) for v in r[1:4]] for r in rows]
             mesh["face_markers"] = [int(r[4]) for r in rows] if h[1] else []
-        if os.path.exists(base + ".edge"):
+        if exists(base + ".edge"):
             h, rows = read_table(base + ".edge", lambda h: 3 + h[1])
             mesh["edges"] = [[int(v) for v in r[1:3]] for r in rows]
-        if os.path.exists(base + ".neigh"):
+        if exists(base + ".neigh"):
             h, rows = read_table(base + ".neigh", lambda h: 1 + h[1])
             mesh["neigh"] = [[int(v) for v in r[1:5]] for r in rows]
     except (ValueError, IndexError) as e:

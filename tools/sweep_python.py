@@ -76,6 +76,10 @@ def one(tetmesh, plc, switches):
     try:
         check = tetmesh.check(mesh, input=plc,
                               cdt="Y" not in switches, check_regions="A" in switches, **options)
+        if not check["passed"] and any(c["counts"].get("facets_not_planar") for c in check["checks"]):
+            # A facet planar only within -T (1e-8 here): checked within it, as the CLI sweep.
+            check = tetmesh.check(mesh, input=plc, cdt="Y" not in switches,
+                                  check_regions="A" in switches, tolerance=1e-8, **options)
         if not check["passed"]:
             failed = [c["name"] for c in check["checks"] if c["applicable"] and not c["passed"]]
             problems.append("tetmesh.check failed: %s" % ", ".join(failed))

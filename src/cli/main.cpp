@@ -12,6 +12,7 @@
 #include "cli/file_naming.h"
 #include "cli/help_text.h"
 #include "cli/interrupt.h"
+#include "cli/name_the_input.h"
 #include "cli/progress_line.h"
 #include "cli/read_input.h"
 #include "cli/verify_output.h"
@@ -96,7 +97,7 @@ int run(int argc, char** argv) {
     if (e.kind() == ErrorKind::Cancelled && cli::interrupted())
       throw Error(ErrorKind::Cancelled, std::string("interrupted; no files written (") + e.what() +
                                             ")");
-    throw;
+    throw cli::name_the_input(e, files.main_path);
   }
   progress_line.clear();
   std::string command_line = "-" + switches + " " + inputs[0];

@@ -2,7 +2,9 @@
 #  * corpora/plc/nearly-planar-top-with-hole.poly: a facet of several polygons (a hole, a
 #    point, a segment) planar only within -T is triangulated as a whole; beyond -T it is refused;
 #  * corpora/regressions/split-point-rounds-onto-loose-vertex.poly: a loose point half an ulp
-#    off a segment, where the segment's split point rounds to.
+#    off a segment, where the segment's split point rounds to;
+#  * from tools/switch_sweep: a PLC of points only (refused naming the file), -J with
+#    duplicate input points (tetcheck).
 source "$(dirname "$0")/lib.sh" "$@"
 set -e
 TETCHECK="$(dirname "$TETMESH")/tetcheck"
@@ -65,5 +67,20 @@ run "$TETMESH" -pCCQ "$WORK/r.poly"
 expect_rc 0 "-pCC with a loose point within an ulp of a segment"
 run "$TETCHECK" "$WORK/r.1" --plc "$WORK/r.poly" --cdt
 expect_rc 0 "tetcheck --plc --cdt on the loose-point regression"
+
+# tools/switch_sweep finds: a PLC of points only is refused with a message naming the file
+# (the library's own says "the PLC encloses no volume: every tetrahedron is outside it...").
+cp "$SRC/corpora/public/trimesh/models/points_ascii.ply" "$WORK/points.ply"
+run "$TETMESH" -pQ "$WORK/points.ply"
+expect_rc 4 "-p on a PLY of points only"
+expect_err "tetmesh: error: $WORK/points.ply: the PLC encloses no volume" "the refusal names the file"
+[ "$(grep -c . <<<"$err")" -eq 1 ] || fail "the refusal is one line"
+# -J keeps boeing.off's duplicate points in the .node, used by no tet: tetcheck matches the
+# input points to the vertices the tets use (it took unused duplicates: 3314 segments lost).
+cp "$SRC/corpora/public/TetGenTests/cgal/boeing.off" "$WORK/boeing.off"
+run "$TETMESH" -pJQ "$WORK/boeing.off"
+expect_rc 0 "-pJ boeing.off"
+run "$TETCHECK" "$WORK/boeing.1" --plc "$WORK/boeing.off" --cdt
+expect_rc 0 "tetcheck --plc on the -J mesh with unused duplicate points"
 
 finish

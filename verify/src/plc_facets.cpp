@@ -17,8 +17,15 @@ namespace {
 struct VertexIndex {
   const std::vector<double>& xyz;
   std::vector<int> order;
-  explicit VertexIndex(const std::vector<double>& points) : xyz(points), order(points.size() / 3) {
-    std::iota(order.begin(), order.end(), 0);
+  // Only the vertices some tet uses (all when there are no tets): with -J the .node keeps
+  // unused duplicates of input points, which must not stand for the point.
+  VertexIndex(const std::vector<double>& points, const std::vector<int>& tets)
+      : xyz(points) {
+    std::vector<char> used(points.size() / 3, tets.empty());
+    for (int v : tets)
+      if (v >= 0 && static_cast<std::size_t>(v) < used.size()) used[v] = 1;
+    for (std::size_t v = 0; v < used.size(); ++v)
+      if (used[v]) order.push_back(static_cast<int>(v));
     std::sort(order.begin(), order.end(), [&](int a, int b) { return less(at(a), at(b)); });
   }
   const double* at(int v) const { return &xyz[3 * static_cast<std::size_t>(v)]; }
@@ -265,7 +272,7 @@ PlcFacets build_plc_facets(Context& ctx) {
   const tetmesh::MeshData& mesh = ctx.mesh();
   const tetmesh::MeshData& input = *ctx.input();
   PlcFacets out;
-  VertexIndex index(mesh.points);
+  VertexIndex index(mesh.points, mesh.tets);
   out.input_vertex.resize(input.num_points());
   for (std::size_t i = 0; i < input.num_points(); ++i)
     out.input_vertex[i] = index.find(&input.points[3 * i]);
