@@ -81,10 +81,10 @@ def read_table(path, columns_of_header):
 
 def read_mesh_files(base, flags, written):
     """Reads base.node/.ele/.face/.edge/.neigh among the `written` file names; returns a dict
-    and problems. -d's .face keeps its markers whatever -B says."""
+    and problems. -d's .face keeps its markers whatever -B says, its .node has none."""
     mesh, problems = {}, []
-    markers_expected = "B" not in flags
-    face_markers_expected = markers_expected or "d" in flags
+    markers_expected = "B" not in flags and "d" not in flags  # -d's .node has no markers
+    face_markers_expected = "B" not in flags or "d" in flags
     names = {os.path.basename(n) for n in written}
 
     def exists(path):
