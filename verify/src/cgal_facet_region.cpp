@@ -53,6 +53,23 @@ void choose_large_triangle(const std::vector<double>& xyz, const std::vector<int
   }
 }
 
+// v / l^3 of tetrahedron (a, b, c, d), v its volume and l its average edge length: TetGen's
+// coplanarity measure (manual 3.2.7), which tetmesh -T also uses. Rounded: it is compared with
+// a user's tolerance, never used for a verdict on the mesh.
+double flatness(const double* a, const double* b, const double* c, const double* d) {
+  auto length = [](const double* p, const double* q) {
+    return std::hypot(p[0] - q[0], p[1] - q[1], p[2] - q[2]);
+  };
+  double u[3], v[3], w[3];
+  for (int k = 0; k < 3; ++k) u[k] = b[k] - a[k], v[k] = c[k] - a[k], w[k] = d[k] - a[k];
+  const double volume = std::fabs(u[0] * (v[1] * w[2] - v[2] * w[1]) -
+                                  u[1] * (v[0] * w[2] - v[2] * w[0]) +
+                                  u[2] * (v[0] * w[1] - v[1] * w[0])) / 6;
+  const double l = (length(a, b) + length(b, c) + length(c, a) + length(a, d) + length(b, d) +
+                    length(c, d)) / 6;
+  return volume / (l * l * l);
+}
+
 }  // namespace
 
 struct FacetRegion::Impl {
@@ -81,7 +98,7 @@ struct FacetRegion::Impl {
 FacetRegion::FacetRegion(const std::vector<double>& xyz,
                          const std::vector<std::vector<int>>& polygons,
                          const std::vector<double>& holes, double planar_tolerance,
-                         const InsideTest* inside)
+                         double planar_ratio, const InsideTest* inside)
     : impl_(std::make_unique<Impl>()) {
   Impl& m = *impl_;
   auto at = [&](int i) { return &xyz[3 * static_cast<std::size_t>(i)]; };
@@ -106,7 +123,8 @@ FacetRegion::FacetRegion(const std::vector<double>& xyz,
   }
   for (int i : ids) {
     double d = 0;
-    if (!near_plane(at(i), planar_tolerance, &d)) {
+    if (!near_plane(at(i), planar_tolerance, &d) &&
+        !(planar_ratio > 0 && flatness(at(a), at(b), at(c), at(i)) <= planar_ratio)) {
       m.problem = "point " + std::to_string(i) + " is not on the plane of the others" +
                   (planar_tolerance > 0 ? " (within the tolerance)" : "");
       return;

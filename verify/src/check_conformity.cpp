@@ -116,7 +116,8 @@ long long report_moved_input_points(Context& ctx, Offenders& out) {
 
 // What was tolerated: Steiner points and their largest offsets; with a tolerance, merged and
 // nearly planar facets and how far the boundary moved from the input.
-std::string steiner_note(Context& ctx, long long nearly_planar, double off_plane) {
+std::string steiner_note(Context& ctx, long long nearly_planar, long long bent,
+                         double off_plane) {
   const PlcFacets& plc = ctx.plc();
   std::string note = std::to_string(plc.num_steiner) + " Steiner points; largest offset";
   auto offset = [&](const PlcFacets::Offset& o, const char* what) {
@@ -134,6 +135,9 @@ std::string steiner_note(Context& ctx, long long nearly_planar, double off_plane
   if (nearly_planar > 0)
     note += "; " + std::to_string(nearly_planar) + " facets planar within " +
             number_text(off_plane, 3);
+  if (bent > 0)
+    note += " (" + std::to_string(bent) + " of them farther off than the bound, with v/l^3 <= " +
+            number_text(ctx.request().tolerance, 3) + ")";
   note += "; merged facets:";
   if (plc.merged.empty()) note += " none";
   for (const auto& g : plc.merged) {
@@ -155,7 +159,7 @@ CheckResult check_conformity(Context& ctx) {
   PlcFacets& plc = ctx.plc();
   const std::size_t nf = plc.regions.size();
   long long unusable = 0, uncovered = 0, faces_on_facets = 0, outside = 0, within = 0;
-  long long nearly_planar = 0;
+  long long nearly_planar = 0, bent = 0;
   double off_plane = 0;
   for (std::size_t f = 0; f < nf; ++f) {
     const exact::FacetRegion& region = plc.regions[f];
@@ -167,6 +171,7 @@ CheckResult check_conformity(Context& ctx) {
       continue;
     }
     if (region.max_off_plane() > 0) ++nearly_planar;
+    if (plc.bent(static_cast<int>(f))) ++bent;
     off_plane = std::max(off_plane, region.max_off_plane());
     if (plc.merge_group[f] != static_cast<int>(f)) continue;  // compared with its group
     const std::vector<int>* group = nullptr;
@@ -193,7 +198,7 @@ CheckResult check_conformity(Context& ctx) {
     }
     // Rounded Steiner points on its border move the covered area by at most the border's
     // length times their offset; the factor 2 leaves room for both sides of a segment.
-    const double slack = 2 * plc.bound * perimeter;
+    const double slack = 2 * plc.bound_of(static_cast<int>(f)) * perimeter;
     const double difference = holder.area_difference();
     if ((plc.inexact[f] || plc.tolerant) && std::fabs(difference) <= slack) {
       ++within;
@@ -218,7 +223,8 @@ CheckResult check_conformity(Context& ctx) {
     out.point(ctx, s.vertex,
               "Steiner point " + number_text(s.distance, 3) + " (" + ulps(plc, s.distance) +
                   ") off " + facet_name(ctx, s.facet) + ", more than the bound " +
-                  number_text(plc.bound, 3) + " (" + ulps(plc, plc.bound) + ")");
+                  number_text(plc.bound_of(s.facet), 3) + " (" +
+                  ulps(plc, plc.bound_of(s.facet)) + ")");
   long long off_facets = 0;
   for (int tf : ctx.topology().boundary)
     if (!plc.is_constraint(tf)) {
@@ -227,7 +233,7 @@ CheckResult check_conformity(Context& ctx) {
                "boundary face of tet " + ctx.label(tf / 4) + " lies on no facet");
     }
   const long long moved = report_moved_input_points(ctx, out);
-  r.note = steiner_note(ctx, nearly_planar, off_plane);
+  r.note = steiner_note(ctx, nearly_planar, bent, off_plane);
   long long grouped = 0;
   for (const auto& g : plc.coplanar_groups) grouped += static_cast<long long>(g.size());
   if (!plc.coplanar_groups.empty())
@@ -255,6 +261,7 @@ CheckResult check_conformity(Context& ctx) {
   if (plc.tolerant) {
     r.counts.push_back({"merged_facet_groups", static_cast<long long>(plc.merged.size())});
     r.counts.push_back({"facets_planar_within_tolerance", nearly_planar});
+    r.counts.push_back({"facets_planar_by_flatness", bent});
   }
   return r;
 }

@@ -23,15 +23,18 @@ std::array<double, 9> corners(const std::vector<double>& xyz, const std::array<i
   return c;
 }
 
-// Total area of the mesh's boundary faces (rounded).
-double boundary_area(Context& ctx) {
+// Total area of the mesh's boundary faces, each times the bound of the facet it lies on
+// (PlcFacets::bound_of; rounded).
+double bounded_boundary_area(Context& ctx) {
+  const PlcFacets& plc = ctx.plc();
   double sum = 0;
   for (int tf : ctx.topology().boundary) {
     std::array<int, 3> v = outward_face(ctx.mesh(), tf);
     const double *a = ctx.point(v[0]), *b = ctx.point(v[1]), *c = ctx.point(v[2]);
     double u[3], w[3];
     for (int k = 0; k < 3; ++k) u[k] = b[k] - a[k], w[k] = c[k] - a[k];
-    sum += std::hypot(u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2],
+    sum += plc.bound_of(plc.face_facet[tf]) *
+           std::hypot(u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2],
                       u[0] * w[1] - u[1] * w[0]) / 2;
   }
   return sum;
@@ -63,9 +66,9 @@ CheckResult check_plc_volume(Context& ctx) {
   note.precision(17);
   note << "mesh volume " << mesh_volume << (cmp == 0 ? " == " : " != ")
        << "PLC volume minus holes " << plc_volume << " (exact comparison)";
-  // Boundary vertices off their facets by at most the bound move the volume by at most the
+  // Boundary vertices off their facets by at most the bound (their facet's) move the volume by at most the
   // boundary's area times the bound (factor 2 for room).
-  const double slack = 2 * plc.bound * boundary_area(ctx);
+  const double slack = 2 * bounded_boundary_area(ctx);
   const bool tolerated = (plc.tolerant || boundary_has_steiner_points(ctx)) &&
                          std::fabs(difference) <= slack;
   if (cmp != 0) {

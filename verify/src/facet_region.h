@@ -29,10 +29,13 @@ class FacetRegion {
   // `planar_tolerance` > 0 (tetcheck --tolerance): the points need only lie within that
   // distance of the plane, which then goes through the facet's largest triangle of points
   // (first point, farthest point, largest area) rather than through its first three.
+  // `planar_ratio` > 0: a point farther off is still accepted when its tetrahedron with that
+  // triangle has v / l^3 <= planar_ratio (TetGen's -T rule, manual 3.2.7; tetmesh -T cuts such
+  // a facet into triangles of its points). max_off_plane() then says how far off it is.
   // `inside` (optional): the region's triangles are those it accepts (no hole points then).
   FacetRegion(const std::vector<double>& xyz, const std::vector<std::vector<int>>& polygons,
               const std::vector<double>& holes, double planar_tolerance = 0,
-              const InsideTest* inside = nullptr);
+              double planar_ratio = 0, const InsideTest* inside = nullptr);
   ~FacetRegion();
   FacetRegion(FacetRegion&&) noexcept;
 

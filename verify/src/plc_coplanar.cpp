@@ -127,7 +127,7 @@ void build_group_region(Context& ctx, PlcFacets& plc, const std::vector<int>& me
         return true;
     return false;
   };
-  plc.group_regions.emplace_back(xyz, polygons, std::vector<double>{}, 0, &inside);
+  plc.group_regions.emplace_back(xyz, polygons, std::vector<double>{}, 0, 0, &inside);
   plc.group_perimeter.push_back(perimeter);
 }
 

@@ -213,7 +213,7 @@ void find_stray_points(Context& ctx, const FacetGrid& grid, PlcFacets& out) {
           d[k] = region.distance(ctx.point(v[k]));
           far = std::max(far, d[k]);
         } else {
-          holds = region.near_plane(ctx.point(v[k]), out.tolerant ? out.bound : 0, &d[k]);
+          holds = region.near_plane(ctx.point(v[k]), out.tolerant ? out.bound_of(f) : 0, &d[k]);
         }
       }
       if (!holds || far >= best_far) continue;
@@ -224,7 +224,7 @@ void find_stray_points(Context& ctx, const FacetGrid& grid, PlcFacets& out) {
     for (int k = 0; k < 3; ++k) {
       double within = 0;
       if (!out.steiner[v[k]] || named[v[k]] ||
-          out.regions[best].near_plane(ctx.point(v[k]), out.bound, &within))
+          out.regions[best].near_plane(ctx.point(v[k]), out.bound_of(best), &within))
         continue;
       named[v[k]] = 1;
       out.stray.push_back({v[k], best, best_d[k]});
@@ -281,8 +281,12 @@ PlcFacets build_plc_facets(Context& ctx) {
   const std::size_t nf = input.facets.size();
   out.facet_faces.resize(nf);
   const double planar_tolerance = out.tolerant ? out.bound : 0;
+  const double planar_ratio = out.tolerant ? ctx.request().tolerance : 0;
   for (const tetmesh::Facet& f : input.facets) {
-    out.regions.emplace_back(input.points, f.polygons, f.holes, planar_tolerance);
+    out.regions.emplace_back(input.points, f.polygons, f.holes, planar_tolerance, planar_ratio);
+    // 1 + 1e-9: the distance is rounded, the comparisons with the bound are exact.
+    const double off = out.regions.back().max_off_plane();
+    out.facet_bound.push_back(off > out.bound ? off * (1 + 1e-9) + out.bound : out.bound);
     std::array<double, 6> box = empty_box();
     double perimeter = 0;
     for (const auto& poly : f.polygons)
@@ -304,8 +308,11 @@ PlcFacets build_plc_facets(Context& ctx) {
       grow(reach[g.front()], out.bbox[f].data());
       grow(reach[g.front()], out.bbox[f].data() + 3);
     }
-  for (auto& b : reach)
-    for (int k = 0; k < 3; ++k) b[k] -= out.bound, b[3 + k] += out.bound;
+  for (std::size_t f = 0; f < nf; ++f)
+    for (int k = 0; k < 3; ++k) {
+      reach[f][k] -= out.bound_of(static_cast<int>(f));
+      reach[f][3 + k] += out.bound_of(static_cast<int>(f));
+    }
 
   const FacetGrid grid(reach);
   const MeshTopology& topo = ctx.topology();
@@ -316,11 +323,13 @@ PlcFacets build_plc_facets(Context& ctx) {
   // Whether vertex x is on facet f's plane: exactly, or within the bound when it may be off:
   // a Steiner point, or with a tolerance any corner of a boundary face. Interior faces keep
   // their input corners exact: the flat slivers a mesher leaves between nearly coplanar
-  // boundary facets have interior faces within any tolerance of both.
+  // boundary facets have interior faces within any tolerance of both. Except on a bent facet
+  // (PlcFacets::bent): the tets in the folds of the surface cut through its points have
+  // interior faces over the facet too, which count as on it unless a flat tet covers them.
   bool boundary_face = false;
   auto on_plane = [&](int f, int x, double* d) {
-    const bool loose = out.steiner[x] || (out.tolerant && boundary_face);
-    return out.regions[f].near_plane(ctx.point(x), loose ? out.bound : 0, d);
+    const bool loose = out.steiner[x] || (out.tolerant && boundary_face) || out.bent(f);
+    return out.regions[f].near_plane(ctx.point(x), loose ? out.bound_of(f) : 0, d);
   };
   std::vector<int> candidates;
   for (std::size_t tf = 0; tf < topo.partner.size(); ++tf) {
@@ -370,7 +379,8 @@ PlcFacets build_plc_facets(Context& ctx) {
     if (upper >= 0) {
       const int apex = ctx.tet(static_cast<std::size_t>(upper / 4))[upper % 4];
       double d = 0;
-      if (holder.near_plane(ctx.point(apex), out.steiner[apex] ? out.bound : 0, &d)) {
+      const bool loose = out.steiner[apex] || out.bent(chosen);
+      if (holder.near_plane(ctx.point(apex), loose ? out.bound_of(chosen) : 0, &d)) {
         ++out.faces_over_flat_tets;
         out.flat_on_facet[static_cast<std::size_t>(upper / 4)] = 1;
         continue;

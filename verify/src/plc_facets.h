@@ -24,6 +24,17 @@ struct PlcFacets {
   double scale_ulp = 0;     // one ulp of scale: offsets are reported in these units
   double bound = 0;         // steiner_ulps ulps of scale, or tolerance * box diagonal
   bool tolerant = false;    // VerifyRequest::tolerance > 0
+  // Per facet (with a tolerance): how far a point of a face on it may be off its plane. The
+  // bound, or for a facet accepted by the v / l^3 rule whose points lie farther off, that
+  // distance plus the bound: any surface through its points (tetmesh -T cuts it into
+  // triangles of them) lies within their largest distance, and Steiner points on it within
+  // the bound more.
+  std::vector<double> facet_bound;
+  double bound_of(int f) const {
+    return f >= 0 && static_cast<std::size_t>(f) < facet_bound.size() ? facet_bound[f] : bound;
+  }
+  // Facet f is planar only by the v / l^3 rule, its points farther off than the bound.
+  bool bent(int f) const { return bound_of(f) > bound; }
   struct Offset {
     double distance = 0;
     int vertex = -1, item = -1;  // the mesh vertex and its facet or segment index
