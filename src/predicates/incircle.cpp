@@ -1,7 +1,8 @@
-// incircle: floating-point filter (bound derived in error_bounds.h), then the exact
-// determinant (exact_evaluation.h).
+// incircle: floating-point filter (bound derived in error_bounds.h), the compensated
+// stage (compensated.h), then the exact determinant (exact_evaluation.h).
 #include <cmath>
 
+#include "predicates/compensated.h"
 #include "predicates/error_bounds.h"
 #include "predicates/exact_unscaled.h"
 #include "predicates/exact_evaluation.h"
@@ -50,6 +51,8 @@ double incircle(const double* a, const double* b, const double* c, const double*
                       below_filter_range(cdx, lowest) + below_filter_range(cdy, lowest);
     if (tiny == 0) return det;
   }
+  double value;
+  if (incircle_compensated(a, b, c, d, permanent, value)) return value;
   return incircle_exact(a, b, c, d);
 }
 

@@ -1,7 +1,9 @@
-// insphere: floating-point filter (bound derived in error_bounds.h), then the exact
-// determinant (exact_evaluation.h). Both evaluate the formula of determinants.h.
+// insphere: floating-point filter (bound derived in error_bounds.h), the compensated stage
+// (compensated.h), then the exact determinant (exact_evaluation.h). All evaluate the formula
+// of determinants.h.
 #include <cmath>
 
+#include "predicates/compensated.h"
 #include "predicates/error_bounds.h"
 #include "predicates/exact_unscaled.h"
 #include "predicates/exact_evaluation.h"
@@ -65,6 +67,8 @@ double insphere(const double* a, const double* b, const double* c, const double*
       (lift[1] * p_acd + lift[0] * p_bcd) + (lift[3] * p_abc + lift[2] * p_abd);
   const double bound = kInsphereBound * permanent;
   if (std::fabs(det) > bound && tiny == 0) return det;
+  double value;
+  if (insphere_compensated(a, b, c, d, e, permanent, value)) return value;
   return insphere_exact(a, b, c, d, e);
 }
 
