@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <initializer_list>
+#include <tuple>
 
 namespace tetmesh::cdt {
 namespace {
@@ -12,6 +14,29 @@ FillTri sorted(FillTri t) {
   std::sort(t.begin(), t.end());
   return t;
 }
+
+// Axis-aligned bounds of a few points: disjoint boxes prove that closed sets do not touch, so
+// the exact tests of Ears::inside() run only where the boxes overlap. (touches() alone counts
+// any coplanar edge as touching; one whose box misses the face's no longer blocks an ear.)
+struct Box {
+  double lo[3] = {1e300, 1e300, 1e300}, hi[3] = {-1e300, -1e300, -1e300};
+  void add(const double* p) {
+    for (int k = 0; k < 3; ++k) {
+      lo[k] = std::min(lo[k], p[k]);
+      hi[k] = std::max(hi[k], p[k]);
+    }
+  }
+  bool meets(const Box& o) const {
+    for (int k = 0; k < 3; ++k)
+      if (hi[k] < o.lo[k] || o.hi[k] < lo[k]) return false;
+    return true;
+  }
+  bool holds(const double* p) const {
+    for (int k = 0; k < 3; ++k)
+      if (p[k] < lo[k] || hi[k] < p[k]) return false;
+    return true;
+  }
+};
 
 class Ears {
  public:
@@ -27,6 +52,8 @@ class Ears {
       std::sort(list->begin(), list->end()), list->erase(std::unique(list->begin(), list->end()), list->end());
     std::sort(edges_.begin(), edges_.end());
     edges_.erase(std::unique(edges_.begin(), edges_.end()), edges_.end());
+    for (const auto& e : edges_) edge_boxes_.push_back(box_of({e[0], e[1]}));
+    for (const FillTri& f : faces) face_boxes_.push_back(box_of({f[0], f[1], f[2]}));
   }
 
   // Index pairs (i, j) of faces sharing edge f_i[k]-f_i[k+1] the other way round, with the
@@ -37,19 +64,33 @@ class Ears {
       std::size_t i, j;
       int k;
     };
+    // Directed edges (from, to, face, position), sorted: the faces holding b->a are found by
+    // a binary search, in the order of a scan over (face, position).
+    struct Directed {
+      VertexId from, to;
+      std::size_t face;
+      int at;
+      bool operator<(const Directed& o) const {
+        return std::tie(from, to, face, at) < std::tie(o.from, o.to, o.face, o.at);
+      }
+    };
+    std::vector<Directed> directed;
+    for (std::size_t i = 0; i < faces_.size(); ++i)
+      for (int k = 0; k < 3; ++k)
+        directed.push_back({faces_[i][static_cast<std::size_t>(k)],
+                            faces_[i][static_cast<std::size_t>((k + 1) % 3)], i, k});
+    std::sort(directed.begin(), directed.end());
     std::vector<Candidate> candidates;
     for (std::size_t i = 0; i < faces_.size(); ++i)
       for (int k = 0; k < 3; ++k) {
         const VertexId a = faces_[i][static_cast<std::size_t>(k)];
         const VertexId b = faces_[i][static_cast<std::size_t>((k + 1) % 3)];
-        for (std::size_t j = i + 1; j < faces_.size(); ++j)
-          for (int m = 0; m < 3; ++m)
-            if (faces_[j][static_cast<std::size_t>(m)] == b &&
-                faces_[j][static_cast<std::size_t>((m + 1) % 3)] == a) {
-              const VertexId c = faces_[i][static_cast<std::size_t>((k + 2) % 3)];
-              const VertexId d = faces_[j][static_cast<std::size_t>((m + 2) % 3)];
-              if (c != d) candidates.push_back({angle(a, b, c, d), i, j, k});
-            }
+        for (auto it = std::upper_bound(directed.begin(), directed.end(), Directed{b, a, i, 3});
+             it != directed.end() && it->from == b && it->to == a; ++it) {
+          const VertexId c = faces_[i][static_cast<std::size_t>((k + 2) % 3)];
+          const VertexId d = faces_[it->face][static_cast<std::size_t>((it->at + 2) % 3)];
+          if (c != d) candidates.push_back({angle(a, b, c, d), i, it->face, k});
+        }
       }
     std::sort(candidates.begin(), candidates.end(),
               [](const Candidate& x, const Candidate& y) { return x.angle < y.angle; });
@@ -122,7 +163,8 @@ class Ears {
     return std::acos(std::max(-1.0, std::min(1.0, uw / std::sqrt(uu * ww))));
   }
 
-  // Segment u-w touches triangle t (closed sets; coplanar counts as touching).
+  // Segment u-w touches triangle t (closed sets; coplanar counts as touching: the callers
+  // first rule out segments whose box misses the triangle's).
   bool touches(VertexId u, VertexId w, const FillTri& t) const {
     const double ou = orient(t, u), ow = orient(t, w);
     if ((ou > 0 && ow > 0) || (ou < 0 && ow < 0)) return false;
@@ -135,9 +177,11 @@ class Ears {
   bool inside(const FillTet& tet, VertexId a, VertexId b, VertexId c, VertexId d) const {
     if (orient(tet[0], tet[1], tet[2], tet[3]) <= 0) return false;
     const FillTri fresh[2] = {{a, c, d}, {b, c, d}};
+    const Box tet_box = box_of({a, b, c, d});
+    const Box fresh_boxes[2] = {box_of({a, c, d}), box_of({b, c, d})};
     auto in_tet = [&](VertexId v) { return v == a || v == b || v == c || v == d; };
     for (VertexId v : corners_) {
-      if (in_tet(v)) continue;
+      if (in_tet(v) || !tet_box.holds(mesh_.point(v))) continue;
       // In the closed tet: on the inner side of (or on) all four faces.
       const double o0 = orient(tet[0], tet[1], tet[2], v), o1 = orient(tet[0], tet[3], tet[1], v);
       const double o2 = orient(tet[1], tet[3], tet[2], v), o3 = orient(tet[2], tet[3], tet[0], v);
@@ -145,10 +189,13 @@ class Ears {
     }
     const bool cd_known = std::binary_search(edges_.begin(), edges_.end(),
                                              std::array<VertexId, 2>{std::min(c, d), std::max(c, d)});
-    for (const auto& e : edges_) {
-      for (const FillTri& t : fresh) {
+    for (std::size_t n = 0; n < edges_.size(); ++n) {
+      const auto& e = edges_[n];
+      for (int side = 0; side < 2; ++side) {
+        const FillTri& t = fresh[side];
         const int shared = has_corner(t, e[0]) + has_corner(t, e[1]);
-        if (shared == 0 && touches(e[0], e[1], t)) return false;
+        if (shared == 0 && edge_boxes_[n].meets(fresh_boxes[side]) && touches(e[0], e[1], t))
+          return false;
         // An edge from a corner of the new face lying in its plane may run inside it.
         if (shared == 1) {
           const VertexId far = has_corner(t, e[0]) ? e[1] : e[0];
@@ -156,19 +203,28 @@ class Ears {
         }
       }
     }
+    const Box cd_box = box_of({c, d});
     if (!cd_known)
-      for (const FillTri& f : faces_) {
+      for (std::size_t n = 0; n < faces_.size(); ++n) {
+        const FillTri& f = faces_[n];
         const int shared = has_corner(f, c) + has_corner(f, d);
-        if (shared == 0 && touches(c, d, f)) return false;
+        if (shared == 0 && face_boxes_[n].meets(cd_box) && touches(c, d, f)) return false;
         if (shared == 1 && orient(f, has_corner(f, c) ? d : c) == 0) return false;
       }
     return true;
+  }
+
+  Box box_of(std::initializer_list<VertexId> vs) const {
+    Box b;
+    for (VertexId v : vs) b.add(mesh_.point(v));
+    return b;
   }
 
   const CdtMesh& mesh_;
   const std::vector<FillTri>& faces_;
   std::vector<VertexId> corners_;
   std::vector<std::array<VertexId, 2>> edges_;
+  std::vector<Box> edge_boxes_, face_boxes_;
 };
 
 }  // namespace

@@ -449,9 +449,17 @@ class Remover {
     }
     // Along each direction the longest valid step of a halving sequence; of those (and the
     // corners' centroid) the one whose worst tet is best shaped.
+    // Most candidates fail, and on the same few faces: the face that failed last is tried
+    // first (the answer does not depend on the order).
+    std::vector<std::size_t> order(faces.size());
+    for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
     auto valid = [&](const std::array<double, 3>& q) {
-      for (const Tri& f : faces)
-        if (orient(f, q.data()) <= 0) return false;
+      for (std::size_t i = 0; i < order.size(); ++i)
+        if (orient(faces[order[i]], q.data()) <= 0) {
+          std::rotate(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(i),
+                      order.begin() + static_cast<std::ptrdiff_t>(i) + 1);
+          return false;
+        }
       return true;
     };
     std::array<double, 3> centroid{0, 0, 0};
