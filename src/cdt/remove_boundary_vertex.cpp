@@ -42,11 +42,10 @@ bool has_corner(const Tri& t, VertexId v) { return t[0] == v || t[1] == v || t[2
 class Remover {
   static constexpr std::size_t kAlternatives = 16;  // triangulations kept per fan outline
   static constexpr std::size_t kCombinations = 64;  // combinations of them tried
-  static constexpr int kEars = 8;                   // ears peeled off a sector at most
 
  public:
-  Remover(CdtMesh& mesh, const plc::Plc& plc, Recovery& recovery, VertexId p)
-      : mesh_(mesh), plc_(plc), recovery_(recovery), p_(p) {}
+  Remover(CdtMesh& mesh, const plc::Plc& plc, Recovery& recovery, VertexId p, int max_ears)
+      : mesh_(mesh), plc_(plc), recovery_(recovery), p_(p), max_ears_(max_ears) {}
 
   VertexRemoval run() {
     VertexRemoval r;
@@ -367,7 +366,7 @@ class Remover {
     if (fill_by_corner_cone(mesh_, faces, fresh)) return true;
     std::vector<std::vector<Tri>> rests{faces};  // what is left after 0, 1, 2... ears
     std::vector<std::vector<Tet>> peeled{{}};
-    for (int ears = 1; ears <= kEars; ++ears) {
+    for (int ears = 1; ears <= max_ears_; ++ears) {
       std::vector<Tri> rest = rests.back();
       std::vector<Tet> tets_so_far = peeled.back();
       if (!peel_ear(mesh_, rest, tets_so_far)) break;
@@ -564,6 +563,7 @@ class Remover {
   const plc::Plc& plc_;
   Recovery& recovery_;
   const VertexId p_;
+  const int max_ears_;  // ears peeled off a sector at most
   std::vector<TetId> star_;
   std::map<int, std::pair<TetId, int>> occurrence_;
   std::vector<Fan> fans_;
@@ -576,13 +576,13 @@ class Remover {
 }  // namespace
 
 VertexRemoval remove_boundary_vertex(CdtMesh& mesh, const plc::Plc& plc, Recovery& recovery,
-                                     VertexId p) {
-  return Remover(mesh, plc, recovery, p).run();
+                                     VertexId p, int max_ears) {
+  return Remover(mesh, plc, recovery, p, max_ears).run();
 }
 
 VertexRemoval remove_interior_vertex(CdtMesh& mesh, const plc::Plc& plc, Recovery& recovery,
                                      VertexId p) {
-  return Remover(mesh, plc, recovery, p).run();
+  return Remover(mesh, plc, recovery, p, kDefaultEars).run();
 }
 
 }  // namespace tetmesh::cdt

@@ -31,10 +31,14 @@ struct VertexRemoval {
   std::string why;                // when not removed
 };
 
+// Ears peeled off one part of the star at most, before a new point is tried (fill_sector).
+constexpr int kDefaultEars = 8;
+
 // p: a Steiner point of kind OnSegment or OnFacet, with every subface marked (after
-// Recovery::run()).
+// Recovery::run()). More ears than the default can fill a thin part of the star that no point
+// sees (suppress_steiner.cpp tries that last).
 VertexRemoval remove_boundary_vertex(CdtMesh& mesh, const plc::Plc& plc, Recovery& recovery,
-                                     VertexId p);
+                                     VertexId p, int max_ears = kDefaultEars);
 
 // p: an interior Steiner point that such a removal added. Removed when one corner of its star
 // sees the whole star (the star is then re-filled as a cone from that corner); else kept.

@@ -4,12 +4,15 @@
 #include <vector>
 
 #include "cdt/remove_boundary_vertex.h"
+#include "cdt/restore_delaunay.h"
 #include "io/c_number.h"
 #include "plc/plc_text.h"
 #include "tetmesh/error.h"
 
 namespace tetmesh::cdt {
 namespace {
+
+constexpr int kPersistentEars = 64;  // ears per part of a star in the last pass
 
 // Facets with a subface between a kept tet and a removed one (or the hull).
 std::vector<char> facets_bounding_domain(const CdtMesh& mesh, const Recovery& recovery,
@@ -80,14 +83,22 @@ SuppressStats suppress_boundary_steiner(CdtMesh& mesh, const plc::Plc& plc, Reco
   for (std::size_t v = mesh.num_input_points(); v < mesh.num_points(); ++v)
     if (is_protected(static_cast<VertexId>(v))) todo.push_back(static_cast<VertexId>(v));
   // A removal changes its neighbours' stars, so a point that failed is tried again after the
-  // others, while a pass removes something.
+  // others, while a pass removes something. When a pass removes nothing, the mesh is flipped
+  // towards Delaunay (which changes the stars) and the points left are tried again; then once
+  // more peeling many more ears: a thin part of a star, such as the wedge between two facets at
+  // a small dihedral angle, can have no point that sees all of it (an empty kernel) and still
+  // be filled by ears (the twisted prism of corpora/regressions). These stages come last, so
+  // that what the default finds is never changed by them.
   std::string why;
   VertexId culprit = -1;
+  enum Stage { kDefault, kFlipped, kPersistent, kStuck };
+  int stage = kDefault;
   while (!todo.empty()) {
     std::vector<VertexId> failed;
     for (VertexId v : todo) {
       const PointKind kind = mesh.kind(v);
-      const VertexRemoval r = remove_boundary_vertex(mesh, plc, recovery, v);
+      const VertexRemoval r =
+          remove_boundary_vertex(mesh, plc, recovery, v, stage == kPersistent ? kPersistentEars : kDefaultEars);
       if (!r.removed) {
         failed.push_back(v);
         why = r.why;
@@ -97,11 +108,22 @@ SuppressStats suppress_boundary_steiner(CdtMesh& mesh, const plc::Plc& plc, Reco
       ++(kind == PointKind::OnSegment ? stats.from_segments : stats.from_facets);
       stats.volume_points += r.volume_points;
     }
-    if (failed.size() == todo.size()) break;
+    if (failed.size() == todo.size()) {
+      if (++stage == kStuck) break;
+      // Taking out the interior points added so far, and flips, change the stars of the
+      // points left; then ears, many more of them.
+      if (stage == kFlipped) {
+        stats.volume_removed += remove_added_interior_points(mesh, plc, recovery, stats.first_added);
+        restore_delaunay(mesh, recovery.segment_chains(), true);
+        stats.volume_removed += remove_added_interior_points(mesh, plc, recovery, stats.first_added);
+      }
+    } else {
+      stage = kDefault;
+    }
     todo = failed;
   }
   if (todo.empty()) {
-    stats.volume_removed = remove_added_interior_points(mesh, plc, recovery, stats.first_added);
+    stats.volume_removed += remove_added_interior_points(mesh, plc, recovery, stats.first_added);
     return stats;
   }
   const double* p = mesh.point(culprit);

@@ -114,6 +114,34 @@ TEST(KeepBoundary, MinusYYKeepsEveryFacetFreeOfSteinerPoints) {
   EXPECT_EQ(tally.refused, 0u);
 }
 
+// corpora/regressions/twisted-prism-steiner-blowup.poly: plain -p puts 954 Steiner points on
+// its boundary, and facets 1-2-5 and 2-3-5 meet at a dihedral angle of about 2 degrees. The last
+// point on segment 2-5 had a star whose part in that wedge, crowded by the interior points that
+// earlier removals put there, no single point sees (its kernel is empty to 1e-14): -Y refused it
+// (exit 4) until the points left when a pass removes nothing are retried after the interior
+// points added so far are taken out again (suppress_steiner.cpp). tetgen -pY meshes it.
+TEST(KeepBoundary, TwistedPrismWithAThinWedgeMeshesWithMinusY) {
+  PlcBuilder b;
+  const double xyz[6][3] = {{7, 5, 2.5}, {2, 6.5, 0.5}, {2.5, 0, 2.5},
+                            {7, 5, 7},   {1, 4.5, 7},   {7.5, 1, 8.5}};
+  int id[6];
+  for (int k = 0; k < 6; ++k) id[k] = b.point(xyz[k][0], xyz[k][1], xyz[k][2]);
+  const int triangles[8][3] = {{0, 2, 1}, {3, 4, 5}, {0, 1, 4}, {0, 4, 3},
+                               {1, 2, 5}, {1, 5, 4}, {2, 0, 3}, {2, 3, 5}};
+  for (const auto& t : triangles) b.facet({{id[t[0]], id[t[1]], id[t[2]]}});
+  PlcCase c;
+  c.name = "twisted-prism-steiner-blowup";
+  c.in = b.mesh();
+  c.expected = expected_from_plc(c.in);
+  ASSERT_TRUE(c.expected.volume.has_value());
+  const MeshData plain = tetrahedralize("pQ", c.in);
+  EXPECT_GT(faces_with_steiner_corners(c.in, plain, true), 0u) << "plain -p needs no removal";
+  const MeshData out = tetrahedralize("pQY", c.in);
+  const std::vector<std::string> problems = check_plc_mesh(c.in, out, c.expected);
+  EXPECT_TRUE(problems.empty()) << (problems.empty() ? "" : problems[0]);
+  EXPECT_EQ(faces_with_steiner_corners(c.in, out, true), 0u);
+}
+
 // -Y's enclosing box lies 1000 PLC sizes out; for coordinates near the end of the double range
 // it is brought closer so its corners stay finite (at 1e306 they were infinite: flat tets),
 // and where no room is left at all -Y is refused as an Input error naming the coordinates.
