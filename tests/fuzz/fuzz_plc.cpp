@@ -31,6 +31,9 @@
 #include <vector>
 
 #include "../unit/cdt/plc_properties.h"
+#include "plc/nearly_planar.h"
+#include "plc/plc.h"
+#include "tetmesh/options.h"
 #include "tetmesh/error.h"
 #include "tetmesh/io.h"
 #include "tetmesh/tetrahedralize.h"
@@ -317,6 +320,14 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     fail(std::string("unexpected exception: ") + e.what(), in);
   }
 
+  // A facet planar only within -T is meshed as the triangles build_plc cut it into (what -C
+  // verifies): its area and the enclosed volume are those of the cut, which on a thin domain
+  // can differ from a fan of the polygon by much more than any relative tolerance (a needle
+  // quad 7e11 long and 1 wide, v/l^3 ~ 1e-24, its two triangulations half the volume apart:
+  // corpora/regressions/needle-quad-nearly-planar.smesh).
+  const tetmesh::plc::Plc plc = tetmesh::plc::build_plc(in, tetmesh::parse_switches(switches));
+  if (internal.empty() && !tetmesh::plc::cut_facets(plc).empty())
+    in = tetmesh::plc::with_cut_facets(in, plc);
   tetmesh::test::Expected expected = tetmesh::test::expected_from_plc(in);
   if (!internal.empty()) {
     MeshData outer = in;
