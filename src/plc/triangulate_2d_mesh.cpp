@@ -5,13 +5,14 @@
 namespace tetmesh::plc::cdt2d {
 
 TriMesh2d::TriMesh2d(const double* xy, int num_vertices)
-    : xy_(xy), num_vertices_(num_vertices), incident_(num_vertices, kNoTriangle) {}
-
-Handle TriMesh2d::edge_from(int t, int v) const {
-  // The edge starting at corner k is opposite corner k + 2.
-  for (int k = 0; k < 3; ++k)
-    if (v_[3 * t + k] == v) return 3 * t + prev3(k);
-  return -1;
+    : xy_(xy), num_vertices_(num_vertices), incident_(num_vertices, kNoTriangle) {
+  // A triangulation of n points has at most 2n - 2 triangles, ghosts included; insertion
+  // cavities reuse their slots. Room for them up front: no regrowth while meshing.
+  const std::size_t n = num_vertices > 0 ? static_cast<std::size_t>(num_vertices) : 0;
+  const std::size_t slots = 3 * (2 * n + 4);
+  v_.reserve(slots);
+  n_.reserve(slots);
+  mark_.reserve(slots);
 }
 
 int TriMesh2d::new_triangle(int a, int b, int c) {
@@ -22,23 +23,26 @@ int TriMesh2d::new_triangle(int a, int b, int c) {
     const int g = b;
     b = a, a = c, c = g;
   }
+  const int corners[3] = {a, b, c};
   int t;
   if (!free_.empty()) {
     t = free_.back();
     free_.pop_back();
+    for (int k = 0; k < 3; ++k) {
+      v_[3 * t + k] = corners[k];
+      n_[3 * t + k] = -1;
+      mark_[3 * t + k] = kNoConstraint;
+    }
   } else {
     t = num_slots();
-    v_.resize(v_.size() + 3);
-    n_.resize(n_.size() + 3, -1);
-    mark_.resize(mark_.size() + 3);
+    for (int k = 0; k < 3; ++k) {
+      v_.push_back(corners[k]);
+      n_.push_back(-1);
+      mark_.push_back(kNoConstraint);
+    }
   }
-  const int corners[3] = {a, b, c};
-  for (int k = 0; k < 3; ++k) {
-    v_[3 * t + k] = corners[k];
-    n_[3 * t + k] = -1;
-    mark_[3 * t + k] = kNoConstraint;
+  for (int k = 0; k < 3; ++k)
     if (corners[k] != kGhost) incident_[corners[k]] = t;
-  }
   return t;
 }
 

@@ -57,8 +57,13 @@ class TriMesh2d {
   int constraint(Handle h) const { return mark_[h]; }
   int origin(Handle h) const { return v_[3 * triangle_of(h) + next3(edge_of(h))]; }
   int destination(Handle h) const { return v_[3 * triangle_of(h) + prev3(edge_of(h))]; }
-  // The handle of t's edge that starts at corner vertex v (v must be a corner of t).
-  Handle edge_from(int t, int v) const;
+  // The handle of t's edge that starts at corner vertex v (v must be a corner of t; else -1).
+  // The edge starting at corner k is opposite corner k + 2.
+  Handle edge_from(int t, int v) const {
+    for (int k = 0; k < 3; ++k)
+      if (v_[3 * t + k] == v) return 3 * t + prev3(k);
+    return -1;
+  }
   int incident(int v) const { return incident_[v]; }
 
   // A triangle with corners a, b, c in this cyclic order (ccw when real; a ghost corner is
