@@ -308,6 +308,29 @@ std::vector<std::size_t> brio_rounds(std::size_t n, std::size_t min_round) {
 //   3. sort each bucket by key (stably) in a small buffer.
 // Every step is stable and the buckets are independent, so the result is the same on one
 // thread or two.
+namespace {
+
+// One round (n <= min_round, the facets triangulate_2d meshes): the shuffle decides nothing and
+// there is one bucket, so the order is the points by (key, index); a stable insertion sort
+// from index order gives it without the rounds' and buckets' arrays.
+std::vector<std::uint32_t> single_round_order(const double* points, std::size_t n,
+                                              std::vector<std::uint64_t>* point_keys,
+                                              std::vector<std::uint32_t> order) {
+  std::vector<std::uint64_t> own_keys;
+  std::vector<std::uint64_t>& keys = point_keys ? *point_keys : own_keys;
+  keys.resize(n);
+  compute_keys(points, 0, n, bounding_grid(points, n), keys.data());
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::uint32_t p = static_cast<std::uint32_t>(i);
+    std::size_t j = i;
+    for (; j > 0 && keys[order[j - 1]] > keys[p]; --j) order[j] = order[j - 1];
+    order[j] = p;
+  }
+  return order;
+}
+
+}  // namespace
+
 std::vector<std::uint32_t> brio_order(const double* points, std::size_t n, std::size_t min_round,
                                       std::uint64_t seed, std::vector<std::uint64_t>* point_keys,
                                       unsigned threads) {
@@ -318,6 +341,7 @@ std::vector<std::uint32_t> brio_order(const double* points, std::size_t n, std::
     if (point_keys) point_keys->clear();
     return order;
   }
+  if (n <= min_round) return single_round_order(points, n, point_keys, std::move(order));
   const bool two = threads >= 2 && n >= 65536;  // below that a thread costs more than it saves
   const std::vector<std::size_t> starts = brio_rounds(n, min_round);
   const std::size_t rounds = starts.size() - 1;

@@ -178,6 +178,11 @@ TEST(BrioRounds, HalveFromTheEndDownToAtMostMinRound) {
 TEST(BrioOrder, EqualsShuffleThenSortOfKeyAndIndexPerRound) {
   for (std::size_t n : {0, 1, 5, 64, 65, 1000})
     expect_reference_order(testing::uniform_points(n, 21), "uniform, small");
+  // One round (n <= 64) has its own path: ties and a single repeated point there too.
+  const std::vector<double> repeats = testing::duplicate_heavy_points(15, 25);
+  ASSERT_LE(repeats.size(), 3u * 64);
+  expect_reference_order(repeats, "duplicates, one round");
+  expect_reference_order(std::vector<double>(3 * 40, 0.25), "one point 40 times");
   expect_reference_order(testing::uniform_points(70000, 22), "uniform 70000");
   expect_reference_order(testing::clustered_points(90000, 23), "clustered 90000");
   expect_reference_order(testing::duplicate_heavy_points(30000, 24), "duplicates");
