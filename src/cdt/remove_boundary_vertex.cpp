@@ -351,12 +351,57 @@ class Remover {
     return kept;
   }
 
+  // fill_sector_once(), remembered: the search over the fans' triangulations (run()) re-fills
+  // sectors whose boundary a change of another fan leaves as it was. The answer depends on the
+  // sector, its boundary, and the fan triangles that could be faces of it (fill_by_new_point
+  // steers by them); the new points' ids are kept relative to the first one it adds.
   bool fill_sector(int s, std::vector<Tet>& fresh, std::vector<std::array<double, 3>>& new_points,
                    std::string& why) {
     std::vector<TetId> tets;
     std::vector<char> on_fan;
     const std::vector<Tri> faces = sector_boundary(s, tets, on_fan);
     if (faces.empty()) return true;  // only slivers on the facets: they vanish with p
+    std::vector<Tri> key{{s, -2, -2}};
+    key.insert(key.end(), faces.begin(), faces.end());
+    std::vector<VertexId> corners;
+    for (const Tri& f : faces) corners.insert(corners.end(), f.begin(), f.end());
+    std::sort(corners.begin(), corners.end());
+    auto corner = [&](VertexId v) { return std::binary_search(corners.begin(), corners.end(), v); };
+    for (const Fan& fan : fans_)
+      for (const Tri& t : fan.triangles)
+        if (corner(t[0]) && corner(t[1]) && corner(t[2])) key.push_back(t);
+    const VertexId base = static_cast<VertexId>(mesh_.num_points() + new_points.size());
+    constexpr VertexId kNew = -1000;  // kNew - k stands for the k-th new point
+    auto it = memo_.find(key);
+    if (it == memo_.end()) {
+      SectorFill m;
+      std::vector<std::array<double, 3>> points;
+      // Its own new points are numbered from `base` as they would be in new_points.
+      for (std::size_t k = 0; k < new_points.size(); ++k) points.push_back(new_points[k]);
+      m.ok = fill_sector_once(faces, tets, m.tets, points, m.why);
+      m.points.assign(points.begin() + static_cast<std::ptrdiff_t>(new_points.size()), points.end());
+      for (Tet& t : m.tets)
+        for (VertexId& v : t)
+          if (v >= base) v = kNew - (v - base);
+      it = memo_.emplace(std::move(key), std::move(m)).first;
+    }
+    const SectorFill& m = it->second;
+    if (!m.ok) {
+      why = m.why;
+      return false;
+    }
+    for (Tet t : m.tets) {
+      for (VertexId& v : t)
+        if (v <= kNew) v = base + (kNew - v);
+      fresh.push_back(t);
+    }
+    new_points.insert(new_points.end(), m.points.begin(), m.points.end());
+    return true;
+  }
+
+  bool fill_sector_once(const std::vector<Tri>& faces, const std::vector<TetId>& tets,
+                        std::vector<Tet>& fresh, std::vector<std::array<double, 3>>& new_points,
+                        std::string& why) {
     bool ghost = false;
     for (const Tri& f : faces)
       if (has_corner(f, kGhost)) ghost = true;
@@ -569,6 +614,13 @@ class Remover {
   std::vector<Fan> fans_;
   std::vector<int> taken_;
   std::map<TetId, int> sector_of_;
+  struct SectorFill {
+    bool ok = false;
+    std::vector<Tet> tets;
+    std::vector<std::array<double, 3>> points;
+    std::string why;
+  };
+  std::map<std::vector<Tri>, SectorFill> memo_;
   int num_sectors_ = 0;
   bool interior_ = false;  // p is an interior Steiner point (remove_interior_vertex)
 };
