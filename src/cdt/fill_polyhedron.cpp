@@ -2,8 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <initializer_list>
-#include <tuple>
 
 namespace tetmesh::cdt {
 namespace {
@@ -38,20 +38,68 @@ struct Box {
   }
 };
 
+// Entries keyed by a pair of vertex ids (open addressing, linear probing): the entries of one
+// key come back in the order they were added. Ears are peeled thousands of times on small
+// polyhedra, where sorting the edges to find faces that share one cost most of the time.
+class PairTable {
+ public:
+  explicit PairTable(std::size_t entries) {
+    std::size_t size = 16;
+    while (size < 2 * entries) size *= 2;
+    slots_.assign(size, Slot{});
+    mask_ = size - 1;
+  }
+  void add(VertexId u, VertexId w, int id) {
+    std::size_t h = hash(u, w);
+    while (slots_[h].id >= 0) h = (h + 1) & mask_;
+    slots_[h] = {u, w, id};
+  }
+  // Calls f(id) for every entry under (u, w), oldest first.
+  template <class F>
+  void for_each(VertexId u, VertexId w, F&& f) const {
+    for (std::size_t h = hash(u, w); slots_[h].id >= 0; h = (h + 1) & mask_)
+      if (slots_[h].u == u && slots_[h].w == w) f(slots_[h].id);
+  }
+  bool contains(VertexId u, VertexId w) const {
+    for (std::size_t h = hash(u, w); slots_[h].id >= 0; h = (h + 1) & mask_)
+      if (slots_[h].u == u && slots_[h].w == w) return true;
+    return false;
+  }
+
+ private:
+  struct Slot {
+    VertexId u = -1, w = -1;
+    int id = -1;
+  };
+  std::size_t hash(VertexId u, VertexId w) const {
+    const std::uint64_t key = static_cast<std::uint64_t>(static_cast<std::uint32_t>(u)) << 32 |
+                              static_cast<std::uint32_t>(w);
+    return static_cast<std::size_t>((key * 0x9E3779B97F4A7C15ull) >> 40) & mask_;
+  }
+  std::vector<Slot> slots_;
+  std::size_t mask_ = 0;
+};
+
 class Ears {
  public:
-  Ears(const CdtMesh& mesh, const std::vector<FillTri>& faces) : mesh_(mesh), faces_(faces) {
-    for (const FillTri& f : faces)
+  Ears(const CdtMesh& mesh, const std::vector<FillTri>& faces)
+      : mesh_(mesh), faces_(faces), directed_(3 * faces.size()), undirected_(3 * faces.size()) {
+    PairTable corner_seen(3 * faces.size());
+    for (std::size_t i = 0; i < faces.size(); ++i)
       for (int k = 0; k < 3; ++k) {
-        corners_.push_back(f[static_cast<std::size_t>(k)]);
-        VertexId u = f[static_cast<std::size_t>(k)], w = f[static_cast<std::size_t>((k + 1) % 3)];
+        const VertexId v = faces[i][static_cast<std::size_t>(k)];
+        if (!corner_seen.contains(v, v)) {
+          corner_seen.add(v, v, 0);
+          corners_.push_back(v);
+        }
+        VertexId u = v, w = faces[i][static_cast<std::size_t>((k + 1) % 3)];
+        directed_.add(u, w, static_cast<int>(3 * i) + k);
         if (u > w) std::swap(u, w);
-        edges_.push_back({u, w});
+        if (!undirected_.contains(u, w)) {
+          undirected_.add(u, w, 0);
+          edges_.push_back({u, w});
+        }
       }
-    for (auto* list : {&corners_})
-      std::sort(list->begin(), list->end()), list->erase(std::unique(list->begin(), list->end()), list->end());
-    std::sort(edges_.begin(), edges_.end());
-    edges_.erase(std::unique(edges_.begin(), edges_.end()), edges_.end());
     for (const auto& e : edges_) edge_boxes_.push_back(box_of({e[0], e[1]}));
     for (const FillTri& f : faces) face_boxes_.push_back(box_of({f[0], f[1], f[2]}));
   }
@@ -64,33 +112,19 @@ class Ears {
       std::size_t i, j;
       int k;
     };
-    // Directed edges (from, to, face, position), sorted: the faces holding b->a are found by
-    // a binary search, in the order of a scan over (face, position).
-    struct Directed {
-      VertexId from, to;
-      std::size_t face;
-      int at;
-      bool operator<(const Directed& o) const {
-        return std::tie(from, to, face, at) < std::tie(o.from, o.to, o.face, o.at);
-      }
-    };
-    std::vector<Directed> directed;
-    for (std::size_t i = 0; i < faces_.size(); ++i)
-      for (int k = 0; k < 3; ++k)
-        directed.push_back({faces_[i][static_cast<std::size_t>(k)],
-                            faces_[i][static_cast<std::size_t>((k + 1) % 3)], i, k});
-    std::sort(directed.begin(), directed.end());
     std::vector<Candidate> candidates;
     for (std::size_t i = 0; i < faces_.size(); ++i)
       for (int k = 0; k < 3; ++k) {
         const VertexId a = faces_[i][static_cast<std::size_t>(k)];
         const VertexId b = faces_[i][static_cast<std::size_t>((k + 1) % 3)];
-        for (auto it = std::upper_bound(directed.begin(), directed.end(), Directed{b, a, i, 3});
-             it != directed.end() && it->from == b && it->to == a; ++it) {
+        // The later faces holding b->a, in the order of (face, position).
+        directed_.for_each(b, a, [&](int id) {
+          const std::size_t j = static_cast<std::size_t>(id / 3);
+          if (j <= i) return;
           const VertexId c = faces_[i][static_cast<std::size_t>((k + 2) % 3)];
-          const VertexId d = faces_[it->face][static_cast<std::size_t>((it->at + 2) % 3)];
-          if (c != d) candidates.push_back({angle(a, b, c, d), i, it->face, k});
-        }
+          const VertexId d = faces_[j][static_cast<std::size_t>((id % 3 + 2) % 3)];
+          if (c != d) candidates.push_back({angle(a, b, c, d), i, j, k});
+        });
       }
     std::sort(candidates.begin(), candidates.end(),
               [](const Candidate& x, const Candidate& y) { return x.angle < y.angle; });
@@ -187,8 +221,7 @@ class Ears {
       const double o2 = orient(tet[1], tet[3], tet[2], v), o3 = orient(tet[2], tet[3], tet[0], v);
       if (o0 >= 0 && o1 >= 0 && o2 >= 0 && o3 >= 0) return false;
     }
-    const bool cd_known = std::binary_search(edges_.begin(), edges_.end(),
-                                             std::array<VertexId, 2>{std::min(c, d), std::max(c, d)});
+    const bool cd_known = undirected_.contains(std::min(c, d), std::max(c, d));
     for (std::size_t n = 0; n < edges_.size(); ++n) {
       const auto& e = edges_[n];
       for (int side = 0; side < 2; ++side) {
@@ -222,6 +255,8 @@ class Ears {
 
   const CdtMesh& mesh_;
   const std::vector<FillTri>& faces_;
+  PairTable directed_;    // every face edge a->b, by its id 3 * face + position
+  PairTable undirected_;  // every edge once, smaller end first
   std::vector<VertexId> corners_;
   std::vector<std::array<VertexId, 2>> edges_;
   std::vector<Box> edge_boxes_, face_boxes_;

@@ -40,6 +40,7 @@ Tri reversed(const Tri& t) { return {t[1], t[0], t[2]}; }
 bool has_corner(const Tri& t, VertexId v) { return t[0] == v || t[1] == v || t[2] == v; }
 
 class Remover {
+  static constexpr std::size_t kUnlimited = static_cast<std::size_t>(-1);
   static constexpr std::size_t kAlternatives = 16;  // triangulations kept per fan outline
   static constexpr std::size_t kCombinations = 64;  // combinations of them tried
 
@@ -56,7 +57,7 @@ class Remover {
       if (!find_sectors(r.why)) return r;
       std::vector<Tet> fresh;
       std::vector<std::array<double, 3>> none;
-      if (num_sectors_ != 1 || !fill_sector(0, fresh, none, r.why)) return r;
+      if (num_sectors_ != 1 || !fill_sector(0, fresh, none, r.why, false)) return r;
       commit(fresh, none);
       r.removed = true;
       return r;
@@ -64,7 +65,7 @@ class Remover {
     if (!find_fans(r.why) || !find_sectors(r.why) || !triangulate_fans(r.why)) return r;
     std::vector<Tet> fresh;
     std::vector<std::array<double, 3>> new_points;
-    bool filled = fill_all(fresh, new_points, r.why);
+    bool filled = fill_all(fresh, new_points, r.why, kUnlimited, &hard_);
     if (!filled || !new_points.empty()) {
       // Another triangulation of the outlines may need no new point (or make one possible):
       // try the combinations of each fan's alternatives, a bounded number of them.
@@ -82,7 +83,17 @@ class Remover {
         std::vector<Tet> try_fresh;
         std::vector<std::array<double, 3>> try_points;
         std::string try_why;
-        if (!fill_all(try_fresh, try_points, try_why)) continue;
+        // Only fewer points than the best so far count: a part that needs a point more, or
+        // cannot be filled, ends the combination; the parts that were hard before go first.
+        const std::size_t budget = filled ? new_points.size() - 1 : kUnlimited;
+        bool hopeless = false;
+        for (int h : hard_) {
+          std::vector<Tet> scratch;
+          std::vector<std::array<double, 3>> scratch_points;
+          if (!fill_sector(h, scratch, scratch_points, try_why, budget > 0)) hopeless = true;
+          if (hopeless) break;
+        }
+        if (hopeless || !fill_all(try_fresh, try_points, try_why, budget)) continue;
         if (!filled || try_points.size() < new_points.size()) {
           filled = true;
           fresh = try_fresh;
@@ -308,10 +319,18 @@ class Remover {
     return true;
   }
 
+  // Fills every sector, with at most `budget` new points (each sector adds one at most);
+  // `hard`, when given, gets the sectors that needed a new point or could not be filled.
   bool fill_all(std::vector<Tet>& fresh, std::vector<std::array<double, 3>>& new_points,
-                std::string& why) {
-    for (int s = 0; s < num_sectors_; ++s)
-      if (!fill_sector(s, fresh, new_points, why)) return false;
+                std::string& why, std::size_t budget, std::vector<int>* hard = nullptr) {
+    for (int s = 0; s < num_sectors_; ++s) {
+      const std::size_t before = new_points.size();
+      if (!fill_sector(s, fresh, new_points, why, new_points.size() < budget)) {
+        if (hard) hard->push_back(s);
+        return false;
+      }
+      if (hard && new_points.size() > before) hard->push_back(s);
+    }
     return true;
   }
 
@@ -356,12 +375,12 @@ class Remover {
   // sector, its boundary, and the fan triangles that could be faces of it (fill_by_new_point
   // steers by them); the new points' ids are kept relative to the first one it adds.
   bool fill_sector(int s, std::vector<Tet>& fresh, std::vector<std::array<double, 3>>& new_points,
-                   std::string& why) {
+                   std::string& why, bool allow_new) {
     std::vector<TetId> tets;
     std::vector<char> on_fan;
     const std::vector<Tri> faces = sector_boundary(s, tets, on_fan);
     if (faces.empty()) return true;  // only slivers on the facets: they vanish with p
-    std::vector<Tri> key{{s, -2, -2}};
+    std::vector<Tri> key{{s, allow_new ? -2 : -3, -2}};
     key.insert(key.end(), faces.begin(), faces.end());
     std::vector<VertexId> corners;
     for (const Tri& f : faces) corners.insert(corners.end(), f.begin(), f.end());
@@ -378,7 +397,7 @@ class Remover {
       std::vector<std::array<double, 3>> points;
       // Its own new points are numbered from `base` as they would be in new_points.
       for (std::size_t k = 0; k < new_points.size(); ++k) points.push_back(new_points[k]);
-      m.ok = fill_sector_once(faces, tets, m.tets, points, m.why);
+      m.ok = fill_sector_once(faces, tets, m.tets, points, m.why, allow_new);
       m.points.assign(points.begin() + static_cast<std::ptrdiff_t>(new_points.size()), points.end());
       for (Tet& t : m.tets)
         for (VertexId& v : t)
@@ -399,9 +418,10 @@ class Remover {
     return true;
   }
 
+  // allow_new: a new point may be added (else only corners and ears).
   bool fill_sector_once(const std::vector<Tri>& faces, const std::vector<TetId>& tets,
                         std::vector<Tet>& fresh, std::vector<std::array<double, 3>>& new_points,
-                        std::string& why) {
+                        std::string& why, bool allow_new) {
     bool ghost = false;
     for (const Tri& f : faces)
       if (has_corner(f, kGhost)) ghost = true;
@@ -424,6 +444,10 @@ class Remover {
     }
     if (interior_) {
       why = "no corner of its star sees the whole star";
+      return false;
+    }
+    if (!allow_new) {
+      why = "no corner of one part of its star sees that part's whole boundary";
       return false;
     }
     // A new point that sees the whole sector, else one that sees what is left after ears.
@@ -621,6 +645,7 @@ class Remover {
     std::string why;
   };
   std::map<std::vector<Tri>, SectorFill> memo_;
+  std::vector<int> hard_;  // sectors the first triangulation of the fans left hard (fill_all)
   int num_sectors_ = 0;
   bool interior_ = false;  // p is an interior Steiner point (remove_interior_vertex)
 };
