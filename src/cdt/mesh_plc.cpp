@@ -202,8 +202,9 @@ MeshData mesh_plc(const Options& options, const MeshData& in, const LogSink& log
   if (options.no_boundary_split > 0) {
     if (talk) log("Removing Steiner points from the boundary (-Y)...");
     const Domain conforming = carve_domain(mesh, plc, recovery.subfaces(), 0);
+    InteriorRetries retries;
     suppressed = suppress_boundary_steiner(mesh, plc, recovery, conforming,
-                                           options.no_boundary_split);
+                                           options.no_boundary_split, &retries);
     // The interior points that replaced them sit close to the facets: flip towards Delaunay.
     if (suppressed.from_segments + suppressed.from_facets > 0) {
       // Flips change the stars of the interior points: try them again after each round, and
@@ -215,7 +216,7 @@ MeshData mesh_plc(const Options& options, const MeshData& in, const LogSink& log
         suppress_flips.flips44 += f.flips44;
         if (round == 4) break;
         const std::size_t gone =
-            remove_added_interior_points(mesh, plc, recovery, suppressed.first_added);
+            remove_added_interior_points(mesh, plc, recovery, suppressed.first_added, &retries);
         suppressed.volume_removed += gone;
         if (gone == 0) break;
       }

@@ -658,8 +658,8 @@ VertexRemoval remove_boundary_vertex(CdtMesh& mesh, const plc::Plc& plc, Recover
 }
 
 VertexRemoval remove_interior_vertex(CdtMesh& mesh, const plc::Plc& plc, Recovery& recovery,
-                                     VertexId p) {
-  return Remover(mesh, plc, recovery, p, kDefaultEars).run();
+                                     VertexId p, int max_ears) {
+  return Remover(mesh, plc, recovery, p, max_ears).run();
 }
 
 }  // namespace tetmesh::cdt

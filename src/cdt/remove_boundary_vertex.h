@@ -41,8 +41,9 @@ VertexRemoval remove_boundary_vertex(CdtMesh& mesh, const plc::Plc& plc, Recover
                                      VertexId p, int max_ears = kDefaultEars);
 
 // p: an interior Steiner point that such a removal added. Removed when one corner of its star
-// sees the whole star (the star is then re-filled as a cone from that corner); else kept.
+// sees the whole star, or what is left of it after peeling at most max_ears ears (the star is
+// then re-filled by those ears and a cone from that corner); else kept.
 VertexRemoval remove_interior_vertex(CdtMesh& mesh, const plc::Plc& plc, Recovery& recovery,
-                                     VertexId p);
+                                     VertexId p, int max_ears = kDefaultEars);
 
 }  // namespace tetmesh::cdt

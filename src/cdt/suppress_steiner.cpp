@@ -36,7 +36,18 @@ std::vector<char> facets_bounding_domain(const CdtMesh& mesh, const Recovery& re
 }  // namespace
 
 std::size_t remove_added_interior_points(CdtMesh& mesh, const plc::Plc& plc, Recovery& recovery,
-                                         std::size_t first) {
+                                         std::size_t first, InteriorRetries* retries) {
+  InteriorRetries local;
+  if (!retries) retries = &local;
+  auto star_of = [&](VertexId v) {
+    std::vector<VertexId> star;
+    mesh.for_each_tet_around(v, [&](TetId t) {
+      star.push_back(t);
+      const VertexId* c = mesh.tets().vertices(t);
+      star.insert(star.end(), c, c + 4);
+    });
+    return star;
+  };
   std::vector<VertexId> inner;
   for (std::size_t v = first; v < mesh.num_points(); ++v)
     if (mesh.kind(static_cast<VertexId>(v)) == PointKind::InVolume &&
@@ -48,11 +59,19 @@ std::size_t remove_added_interior_points(CdtMesh& mesh, const plc::Plc& plc, Rec
     progress = false;
     std::vector<VertexId> kept;
     for (VertexId v : inner) {
-      if (remove_interior_vertex(mesh, plc, recovery, v).removed) {
+      std::vector<VertexId> star = star_of(v);
+      auto known = retries->failed_star.find(v);
+      if (known != retries->failed_star.end() && known->second == star) {
+        kept.push_back(v);
+        continue;
+      }
+      if (remove_interior_vertex(mesh, plc, recovery, v, kInteriorEars).removed) {
         ++removed;
         progress = true;
+        retries->failed_star.erase(v);
       } else {
         kept.push_back(v);
+        retries->failed_star[v] = std::move(star);
       }
     }
     inner = kept;
@@ -61,7 +80,8 @@ std::size_t remove_added_interior_points(CdtMesh& mesh, const plc::Plc& plc, Rec
 }
 
 SuppressStats suppress_boundary_steiner(CdtMesh& mesh, const plc::Plc& plc, Recovery& recovery,
-                                        const Domain& domain, int level) {
+                                        const Domain& domain, int level,
+                                        InteriorRetries* retries) {
   std::vector<char> facet_kept = facets_bounding_domain(mesh, recovery, domain);
   if (level >= 2) facet_kept.assign(facet_kept.size(), 1);
   std::vector<char> segment_kept(plc.segments.size(), level >= 2 ? 1 : 0);
@@ -113,9 +133,9 @@ SuppressStats suppress_boundary_steiner(CdtMesh& mesh, const plc::Plc& plc, Reco
       // Taking out the interior points added so far, and flips, change the stars of the
       // points left; then ears, many more of them.
       if (stage == kFlipped) {
-        stats.volume_removed += remove_added_interior_points(mesh, plc, recovery, stats.first_added);
+        stats.volume_removed += remove_added_interior_points(mesh, plc, recovery, stats.first_added, retries);
         restore_delaunay(mesh, recovery.segment_chains(), true);
-        stats.volume_removed += remove_added_interior_points(mesh, plc, recovery, stats.first_added);
+        stats.volume_removed += remove_added_interior_points(mesh, plc, recovery, stats.first_added, retries);
       }
     } else {
       stage = kDefault;
@@ -123,7 +143,7 @@ SuppressStats suppress_boundary_steiner(CdtMesh& mesh, const plc::Plc& plc, Reco
     todo = failed;
   }
   if (todo.empty()) {
-    stats.volume_removed += remove_added_interior_points(mesh, plc, recovery, stats.first_added);
+    stats.volume_removed += remove_added_interior_points(mesh, plc, recovery, stats.first_added, retries);
     return stats;
   }
   const double* p = mesh.point(culprit);

@@ -9,6 +9,8 @@
 #pragma once
 
 #include <cstddef>
+#include <map>
+#include <vector>
 
 #include "cdt/carve_domain.h"
 #include "cdt/cdt_mesh.h"
@@ -24,15 +26,30 @@ struct SuppressStats {
   std::size_t first_added = 0;                     // mesh vertex id of the first of them
 };
 
+// What remove_added_interior_points() remembers between its calls: the star each point it
+// kept had when its removal failed (tets and corners in visiting order). The removal depends on
+// nothing else, so the same star would fail again and is not tried.
+struct InteriorRetries {
+  std::map<VertexId, std::vector<VertexId>> failed_star;
+};
+
 // level: 1 (-Y) or 2 (-YY). `domain`: the carving of the conforming mesh, which tells which
 // facets bound the domain. Throws Error{Infeasible} when a protected point cannot be removed.
 SuppressStats suppress_boundary_steiner(CdtMesh& mesh, const plc::Plc& plc, Recovery& recovery,
-                                        const Domain& domain, int level);
+                                        const Domain& domain, int level,
+                                        InteriorRetries* retries = nullptr);
 
 // Takes out the interior Steiner points from vertex id `first` on that -Y added, wherever one
-// corner of a point's star sees the whole star (remove_interior_vertex); returns how many.
+// corner of a point's star sees the whole star after peeling up to kInteriorEars ears
+// (remove_interior_vertex); returns how many.
 // suppress_boundary_steiner() ends with it; run it again after flips, which change the stars.
 std::size_t remove_added_interior_points(CdtMesh& mesh, const plc::Plc& plc, Recovery& recovery,
-                                         std::size_t first);
+                                         std::size_t first, InteriorRetries* retries = nullptr);
+
+// Ears per interior point's star: more than a boundary point's default (kDefaultEars), which is
+// tried for each of its sectors and each triangulation of its fans; an interior point has one
+// star, and taking it out is worth more peeling (over the 140 corpus files interior Steiner points
+// 259 -> 94 with 64 instead of 8).
+constexpr int kInteriorEars = 64;
 
 }  // namespace tetmesh::cdt
