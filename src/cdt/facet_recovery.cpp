@@ -218,6 +218,7 @@ bool Recovery::refine_missing_subface(int facet, int id) {
     if (mesh_.insert_vertex(v, mesh_.tet_of_vertex(sf.v[0])) == InsertStatus::Inserted) {
       charge_steiner_point();
       ++stats_.steiner_on_facets;
+      if (protect_) ++not_cdt_steps_;
       facet_points_[f].push_back(v);
       facet_dirty_[f] = 1;
       return true;
@@ -292,6 +293,13 @@ bool Recovery::recover_facets() {
       int missing = -1;
       if (mark_present_subfaces(facet, missing)) break;
       if (flip_to_mesh(facet, missing)) continue;
+      if (cavity_) {
+        if (recover_by_cavity(facet, missing)) {
+          changed = true;  // another pass checks that nothing earlier went missing
+          continue;
+        }
+        ++stats_.cavity_failures;
+      }
       refine_missing_subface(facet, missing);
       changed = true;
     }
@@ -302,23 +310,34 @@ bool Recovery::recover_facets() {
 void Recovery::run() {
   progress_.begin("segments", chains_.size());
   recover_segments(true);
+  // Cavity mode: every segment a chain of Delaunay edges first (a split can remove a
+  // subsegment found earlier); then, by the CDT theorem, the facets need no more points.
+  // Constrained from here on: every subface found is marked at once.
+  if (cavity_) {
+    while (recover_segments()) {
+    }
+    protect_ = true;
+  }
+
   // Each pass may split segments of facets already done; repeat until a pass changes nothing.
   progress_.begin("facets", plc_.facets.size());
   while (recover_facets() || recover_segments()) {
   }
   progress_.end();
-  if (!protect_) {
-    // The last pass changed nothing, so every subface is a face now: mark them all.
-    protect_ = true;
-    for (std::size_t f = 0; f < plc_.facets.size(); ++f) {
-      int missing = -1;
-      if (!mark_present_subfaces(static_cast<int>(f), missing))
-        throw Error(ErrorKind::Internal, "CDT: a subface went missing after recovery");
-    }
+  // The last pass changed nothing, so every subface is a face now: mark them all (in cavity
+  // mode they are marked already; this checks it).
+  protect_ = true;
+  for (std::size_t f = 0; f < plc_.facets.size(); ++f) {
+    int missing = -1;
+    if (!mark_present_subfaces(static_cast<int>(f), missing))
+      throw Error(ErrorKind::Internal, "CDT: a subface went missing after recovery");
   }
   stats_.shrunk_cavities = mesh_.insertions_shrunk();
-  // Without a shrunk cavity every insertion was exact Bowyer-Watson: the mesh is Delaunay.
-  if (stats_.shrunk_cavities == 0) return;
+
+  // Without a shrunk cavity every insertion was exact Bowyer-Watson: the mesh is Delaunay. A
+  // constrained insertion, or a cavity fill, may leave faces to flip (the fills are the CDT in
+  // exact arithmetic, but their perturbation is their own; the flips are cheap).
+  if (stats_.shrunk_cavities == 0 && not_cdt_steps_ == 0 && stats_.cavities == 0) return;
   const FlipStats flips = restore_delaunay(mesh_, chains_);
   stats_.flips23 = flips.flips23;
   stats_.flips32 = flips.flips32;

@@ -320,6 +320,13 @@ MeshData mesh_plc(const Options& options, const MeshData& in, const LogSink& log
           std::to_string(extra.duplicate) + " on a vertex, " + std::to_string(extra.on_facet) +
           " on a facet, " + std::to_string(extra.refused) + " with no valid cavity (left out)");
     if (options.verbose > 0) {
+      if (s.cavities + s.cavity_failures + s.region_retriangulated > 0)
+        log("  Facet recovery by cavities: " + std::to_string(s.cavities) + " retriangulated (" +
+            std::to_string(s.cavity_tets) + " tets, " + std::to_string(s.region_retriangulated) +
+            " facet regions re-triangulated as the mesh has them), " +
+            std::to_string(s.cavity_failures) + " gave up (a Steiner point instead); flips after: " +
+            std::to_string(s.flips23 + s.flips32) + ", " + std::to_string(s.unflippable) +
+            " faces not flippable");
       log("  Largest Steiner point offset from its segment or facet: " +
           offset_text(largest_steiner_offset(mesh, plc), plc));
       log("  Regions: " + std::to_string(domain.attribute.size()) +

@@ -3,30 +3,40 @@
 //
 // Method. The mesh starts as the Delaunay tetrahedralization of the PLC's vertices.
 //  1. Segments (segment_recovery.cpp). A subsegment that is not an edge is split, and the split
-//     point inserted (constrained Bowyer-Watson, cdt_mesh.h). Splits follow Shewchuk's
-//     concentric shells (a subsegment with one input endpoint is split at a power-of-two
-//     distance from it), so subsegments meeting at a small angle stop encroaching each other
-//     and the splitting ends ("Constrained Delaunay tetrahedralizations and provably good
-//     boundary recovery", 2002, sec. 5). With every segment a chain of Delaunay edges of the
-//     (perturbed) vertices, the PLC has a CDT (ibid., CDT theorem).
-//  2. Facets (facet_recovery.cpp). Each facet is triangulated in 2D (plc/triangulate_2d.h) with
-//     the Steiner points of its segments. A subface that is not a mesh face is first matched
-//     to the mesh by 2D flips (facet_flips.cpp: cocircular facets); if still missing it gets a
-//     Steiner point at its circumcentre, in the facet (Delaunay refinement of the facet,
-//     Shewchuk 2002 sec. 6), unless that point encroaches a subsegment of the facet, which is
-//     then split instead; the facet is re-triangulated with the new point.
-//  Every insertion is plain Bowyer-Watson (no face is marked during recovery), so the mesh stays
-//  the Delaunay tetrahedralization of its vertices: a conforming Delaunay tetrahedralization,
-//  constrained Delaunay too, and exact. A later insertion may remove a subsegment or subface
-//  found earlier, so both steps repeat until a whole pass finds everything present; then every
-//  subface is marked. Conforming recovery can need many Steiner points where facets meet at
-//  sharp angles; the budget of Steiner points (-S, or a default proportional to the input)
-//  bounds it, so every input ends: meshed or a clear error. (The marking paths with protect_
-//  on are the start of a constrained mode, not used yet.)
+//     point inserted by Bowyer-Watson. Splits follow Shewchuk's concentric shells (a
+//     subsegment with one input endpoint is split at a power-of-two distance from it), so
+//     subsegments meeting at a small angle stop encroaching each other and the splitting ends
+//     ("Constrained Delaunay tetrahedralizations and provably good boundary recovery", 2002,
+//     sec. 5). This repeats until every subsegment is an edge: every segment is then a chain of
+//     Delaunay edges of the (perturbed) vertices, so the PLC has a CDT without further points
+//     (ibid., CDT theorem).
+//  2. Facets, as a constrained mesh (facet_recovery.cpp). From here on a subface found in the
+//     mesh is marked at once, and every insertion is constrained (it never crosses a marked
+//     face, cdt_mesh.h). Each facet is triangulated in 2D (plc/triangulate_2d.h) with the
+//     Steiner points of its segments. A subface that is not a mesh face is first matched by 2D
+//     flips (facet_flips.cpp: cocircular facets), then recovered with its connected missing
+//     region by cavity retriangulation (cavity_recovery.cpp: the tets crossing the region are
+//     replaced by the Delaunay tetrahedralizations of the cavities above and below it; Si and
+//     Gaertner 2005). On a mesh that is a CDT of the facets marked so far, that gives the CDT
+//     with the region added (Si and Shewchuk 2014), so no Steiner point is needed. Only when
+//     the cavity cannot be filled that way does the subface get a Steiner point at its
+//     circumcentre, in the facet (unless that point encroaches a subsegment of the facet,
+//     which is then split instead); the facet is re-triangulated with the new point.
+//  Both steps repeat until a whole pass finds everything present; then every subface is
+//  marked. Constrained Lawson flips (restore_delaunay.h) follow wherever an insertion or a
+//  cavity may have left a face that is not locally Delaunay; -CC checks the result exactly.
+//  The budget of Steiner points (-S, or a default proportional to the input) bounds the
+//  loops, so every input ends: meshed or a clear error.
+//  set_cavity_recovery(false) gives the older conforming method instead (every Steiner point
+//  by plain Bowyer-Watson, a facet's missing subfaces refined until the Delaunay mesh has
+//  them, marks only at the end): far more Steiner points on surfaces far from Delaunay (the
+//  twisted prism of corpora/regressions: 954 against 9); kept for comparison in the tests.
 #pragma once
 
 #include <array>
 #include <cstddef>
+#include <cstdint>
+#include <unordered_set>
 #include <vector>
 
 #include "cdt/cdt_mesh.h"
@@ -46,6 +56,11 @@ struct RecoveryStats {
   std::size_t steiner_on_facets = 0;
   std::size_t steiner_in_volume = 0;
   std::size_t shrunk_cavities = 0;
+  // Cavity retriangulation (cavity_recovery.cpp): regions recovered, the tets they got, and
+  // attempts that gave up (each then fell back to a Steiner point).
+  std::size_t cavities = 0, cavity_tets = 0, cavity_failures = 0;
+  // Missing regions whose subfaces were replaced by the mesh's own triangulation of them.
+  std::size_t region_retriangulated = 0;
   std::size_t flips23 = 0, flips32 = 0, unflippable = 0;  // restore_delaunay.h
 };
 
@@ -55,6 +70,9 @@ class Recovery {
   // "facets" and may cancel the run.
   Recovery(const plc::Plc& plc, CdtMesh& mesh, long max_steiner,
            report::Progress* progress = nullptr);
+
+  // Cavity mode (the default; see the header comment): off gives the conforming method.
+  void set_cavity_recovery(bool on) { cavity_ = on; }
 
   void run();
 
@@ -89,6 +107,11 @@ class Recovery {
   // facet_flips.cpp: a 2D flip of the missing subface with a neighbour that the mesh has.
   bool flip_to_mesh(int facet, int subface);
   bool mark_present_subfaces(int facet, int& missing);
+  // cavity_recovery.cpp: retriangulates the cavity of the missing region around `subface`;
+  // false (nothing changed) when it cannot.
+  bool recover_by_cavity(int facet, int subface);
+  // Every subsegment's edge_key, rebuilt when a chain changed.
+  const std::unordered_set<std::uint64_t>& subsegment_keys();
   // find_edge / find_face, skipped when nothing touched the item since it was last found.
   bool subsegment_present(int segment, std::size_t index);
   bool subface_present(int id, FaceHandle& h);
@@ -115,8 +138,14 @@ class Recovery {
   std::vector<std::vector<int>> facet_subfaces_;
   std::vector<char> facet_dirty_;  // needs re-triangulation
   // Marks recovered subfaces at once (constrained insertion) rather than at the end (plain
-  // Delaunay insertion, so the result is a conforming Delaunay tetrahedralization).
+  // Delaunay insertion, so the result is a conforming Delaunay tetrahedralization). On in
+  // cavity mode once the segments are recovered.
   bool protect_ = false;
+  bool cavity_ = true;
+  // Constrained insertions and enlarged cavities: after any, the flips of restore_delaunay run.
+  std::size_t not_cdt_steps_ = 0;
+  std::unordered_set<std::uint64_t> subsegment_keys_;
+  std::int64_t chains_version_ = 0, subsegment_keys_version_ = -1;  // split_subsegment bumps
   RecoveryStats stats_;
 };
 

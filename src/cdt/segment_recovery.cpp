@@ -103,7 +103,9 @@ void Recovery::split_subsegment(int segment, std::size_t index) {
     }
     charge_steiner_point();
     ++stats_.steiner_on_segments;
+    if (protect_) ++not_cdt_steps_;
     chain.insert(chain.begin() + static_cast<std::ptrdiff_t>(index) + 1, s);
+    ++chains_version_;
     auto& seen = chain_seen_[static_cast<std::size_t>(segment)];
     seen[index] = -1;
     seen.insert(seen.begin() + static_cast<std::ptrdiff_t>(index) + 1, -1);

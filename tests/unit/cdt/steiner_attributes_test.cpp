@@ -69,10 +69,10 @@ TEST(SteinerAttributes, LinearAttributesStayLinear) {
   check_interpolation(wedge_fan(5, 2.0, 1.5), "pV", n);
   check_interpolation(twisted_prism(6, 29), "pV", n);
   check_interpolation(star_polyhedron(r, 3, 0.5, 200), "pV", n);
-  // The families above need Steiner points on segments and on facets; without them the test
-  // would prove nothing.
+  // The families above need Steiner points on segments; without them the test would prove
+  // nothing. (They needed facet points too before the cavity recovery, recovery.h; facet
+  // points are now only its fallback, and none of these families reaches it.)
   EXPECT_GT(n.on_segments, 10);
-  EXPECT_GE(n.on_facets, 5);
 }
 
 // -Y replaces boundary Steiner points by interior ones; those are interpolated in a tet of

@@ -1,0 +1,39 @@
+// Filling a polyhedral cavity with tets: the Delaunay tetrahedralization of the cavity's
+// vertices, kept where it lies inside the cavity's boundary (facet recovery by cavity
+// retriangulation, cavity_recovery.cpp; Si and Gaertner 2005).
+//
+// The cavity is given by its boundary: a closed surface made of oriented triangles, each listed
+// so that (triangle, a point inside the cavity) is a positive tet (the kFaceCorners convention
+// of tet_mesh.h: normals point inward), and of a flexible part (the facet region being
+// recovered) whose triangulation the fill may choose: `on_region` tells whether a triangle of
+// cavity vertices lies on it. The fill succeeds when every listed triangle is a face of the
+// Delaunay tetrahedralization of `vertices`; the tets reached from their inner sides without
+// crossing a listed triangle or one on the region are then the fill, checked exactly: they
+// never reach the convex hull, and no listed triangle has one of them on its outer side. The
+// caller checks that the region faces reached (`region_faces`) triangulate the region; with
+// the positivity of Delaunay tets (on the same doubles) that makes the fill a
+// tetrahedralization of exactly the cavity.
+#pragma once
+
+#include <array>
+#include <functional>
+#include <vector>
+
+#include "cdt/cdt_mesh.h"
+
+namespace tetmesh::cdt {
+
+struct CavityFill {
+  bool ok = false;
+  std::vector<std::array<VertexId, 4>> tets;  // when ok: positive tets (mesh vertex ids)
+  std::vector<int> missing;  // boundary triangles (indices) that are not Delaunay faces
+  // When ok: the faces of the fill on the region, oriented from the fill's side (inward).
+  std::vector<std::array<VertexId, 3>> region_faces;
+};
+
+// `vertices`: every vertex of the cavity (on its boundary or strictly inside), distinct.
+CavityFill fill_cavity(const CdtMesh& mesh, const std::vector<VertexId>& vertices,
+                       const std::vector<std::array<VertexId, 3>>& boundary,
+                       const std::function<bool(const std::array<VertexId, 3>&)>& on_region);
+
+}  // namespace tetmesh::cdt

@@ -1,0 +1,202 @@
+// Facet recovery by cavity retriangulation (cavity_recovery.cpp, cavity_fill.h): the fill of a
+// given cavity, and whole recoveries that would need many Steiner points the conforming way.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cmath>
+
+#include "cdt/carve_domain.h"
+#include "cdt/cavity_fill.h"
+#include "cdt/cdt_check.h"
+#include "cdt/cdt_mesh.h"
+#include "cdt/recovery.h"
+#include "plc_fixtures.h"
+#include "predicates/predicates.h"
+
+namespace tetmesh::cdt {
+namespace {
+
+using Triple = std::array<VertexId, 3>;
+
+bool no_region(const Triple&) { return false; }
+
+double tet_volume(const double* a, const double* b, const double* c, const double* d) {
+  double u[3], v[3], w[3];
+  for (int k = 0; k < 3; ++k) {
+    u[k] = b[k] - a[k];
+    v[k] = c[k] - a[k];
+    w[k] = d[k] - a[k];
+  }
+  return (u[0] * (v[1] * w[2] - v[2] * w[1]) - u[1] * (v[0] * w[2] - v[2] * w[0]) +
+          u[2] * (v[0] * w[1] - v[1] * w[0])) / 6;
+}
+
+// The 6-point twisted prism of corpora/regressions/twisted-prism-steiner-blowup.poly.gz: the
+// conforming recovery put 954 Steiner points into it.
+plc::Plc twisted_prism() {
+  const std::vector<double> pts = {7, 5, 2.5, 2, 6.5, 0.5, 2.5, 0, 2.5,
+                                   7, 5, 7,   1, 4.5, 7,   7.5, 1, 8.5};
+  return test::make_plc(pts, {{0, 2, 1}, {3, 4, 5}, {0, 1, 4}, {0, 4, 3},
+                              {1, 2, 5}, {1, 5, 4}, {2, 0, 3}, {2, 3, 5}});
+}
+
+double surface_volume(const plc::Plc& p) {
+  double v = 0;
+  const double o[3] = {0, 0, 0};
+  for (const auto& f : p.facets) {
+    const auto& poly = f.polygons[0];
+    for (std::size_t i = 1; i + 1 < poly.size(); ++i)
+      v += tet_volume(o, p.point(poly[0]), p.point(poly[i]), p.point(poly[i + 1]));
+  }
+  return std::fabs(v);
+}
+
+struct Outcome {
+  std::size_t steiner = 0;
+  RecoveryStats stats;
+};
+
+// Recovers with or without cavities and checks what any correct result must satisfy: a valid
+// mesh, every subsegment an edge, every subface a marked face, the constrained Delaunay
+// property, positive kept tets filling the PLC's volume.
+Outcome recover(const plc::Plc& plc, bool cavity) {
+  CdtMesh mesh(plc.points);
+  Recovery recovery(plc, mesh, -1);
+  recovery.set_cavity_recovery(cavity);
+  recovery.run();
+  EXPECT_EQ(mesh.tets().check(), "");
+  for (const auto& chain : recovery.segment_chains())
+    for (std::size_t i = 0; i + 1 < chain.size(); ++i)
+      EXPECT_TRUE(mesh.find_edge(chain[i], chain[i + 1]));
+  for (const auto& list : recovery.facet_subfaces())
+    for (int id : list) {
+      const Subface& sf = recovery.subfaces()[static_cast<std::size_t>(id)];
+      const FaceHandle h = mesh.find_face(sf.v[0], sf.v[1], sf.v[2]);
+      EXPECT_NE(h, delaunay::kNoFace);
+      if (h != delaunay::kNoFace) {
+        EXPECT_NE(mesh.face_mark(h), kNoSubface);
+      }
+    }
+  const Domain d = carve_domain(mesh, plc, recovery.subfaces(), 0);
+  const CdtCheck cdt = check_constrained_delaunay(mesh, d);
+  EXPECT_EQ(cdt.violations, 0u) << cdt.first;
+  double volume = 0;
+  for (std::size_t t = 0; t < d.region.size(); ++t) {
+    if (d.region[t] < 0) continue;
+    const VertexId* c = mesh.tets().vertices(static_cast<TetId>(t));
+    EXPECT_LT(predicates::orient3d(mesh.point(c[0]), mesh.point(c[1]), mesh.point(c[2]),
+                                   mesh.point(c[3])), 0);  // positive (tet_mesh.h)
+    volume += tet_volume(mesh.point(c[0]), mesh.point(c[1]), mesh.point(c[2]), mesh.point(c[3]));
+  }
+  const double expected = surface_volume(plc);
+  EXPECT_NEAR(volume, expected, 1e-12 * expected);
+  return {mesh.num_points() - mesh.num_input_points(), recovery.stats()};
+}
+
+TEST(CavityFill, FillsAnOctahedronAndRefusesAnOpenSurface) {
+  // An octahedron around the origin, its faces oriented inward.
+  std::vector<double> pts = {1, 0, 0, -1, 0, 0, 0, 1, 0, 0, -1, 0, 0, 0, 1, 0, 0, -1};
+  CdtMesh mesh(pts);
+  std::vector<Triple> faces;
+  const VertexId x[2] = {0, 1}, y[2] = {2, 3}, z[2] = {4, 5};
+  for (VertexId a : x)
+    for (VertexId b : y)
+      for (VertexId c : z) {
+        Triple t{a, b, c};
+        // Inward: (t, origin) positive, i.e. orient3d(t, origin) < 0.
+        const double o[3] = {0, 0, 0};
+        if (predicates::orient3d(mesh.point(a), mesh.point(b), mesh.point(c), o) > 0)
+          std::swap(t[1], t[2]);
+        faces.push_back(t);
+      }
+  const std::vector<VertexId> verts = {0, 1, 2, 3, 4, 5};
+  const CavityFill fill = fill_cavity(mesh, verts, faces, no_region);
+  ASSERT_TRUE(fill.ok);
+  double volume = 0;
+  for (const auto& t : fill.tets) {
+    const double v = tet_volume(mesh.point(t[0]), mesh.point(t[1]), mesh.point(t[2]), mesh.point(t[3]));
+    EXPECT_GT(v, 0);
+    volume += v;
+  }
+  EXPECT_NEAR(volume, 4.0 / 3.0, 1e-15);
+  // Outward orientation: the inner sides are outside, the flood reaches the hull.
+  std::vector<Triple> outward = faces;
+  for (Triple& t : outward) std::swap(t[1], t[2]);
+  EXPECT_FALSE(fill_cavity(mesh, verts, outward, no_region).ok);
+  // One face left out: not closed.
+  std::vector<Triple> open(faces.begin() + 1, faces.end());
+  EXPECT_FALSE(fill_cavity(mesh, verts, open, no_region).ok);
+}
+
+TEST(CavityFill, ReportsAMissingFaceAndChoosesTheRegionsTriangulation) {
+  // A square pyramid (a non-cocircular base quad, apex above). Its Delaunay tetrahedralization
+  // splits the base along one diagonal; listed along the other, the base triangles are missing.
+  std::vector<double> pts = {0, 0, 0, 2, 0, 0, 2.2, 2.1, 0, 0, 2, 0, 1, 1, 1};
+  CdtMesh mesh(pts);
+  const bool diagonal_02 = mesh.find_edge(0, 2);
+  const VertexId a = diagonal_02 ? 1 : 0, b = diagonal_02 ? 3 : 2;  // the non-Delaunay diagonal
+  const VertexId c = diagonal_02 ? 0 : 1, d = diagonal_02 ? 2 : 3;
+  std::vector<Triple> faces = {{a, b, c}, {a, b, d}, {a, c, 4}, {c, b, 4}, {b, d, 4}, {d, a, 4}};
+  const double inside[3] = {1.05, 1.0, 0.3};
+  for (Triple& t : faces)
+    if (predicates::orient3d(mesh.point(t[0]), mesh.point(t[1]), mesh.point(t[2]), inside) > 0)
+      std::swap(t[1], t[2]);
+  const std::vector<VertexId> verts = {0, 1, 2, 3, 4};
+  const CavityFill fixed = fill_cavity(mesh, verts, faces, no_region);
+  EXPECT_FALSE(fixed.ok);
+  ASSERT_EQ(fixed.missing.size(), 2u);  // both triangles on the other diagonal
+  EXPECT_EQ(fixed.missing[0], 0);
+  EXPECT_EQ(fixed.missing[1], 1);
+  // The base as a flexible region: the fill takes the Delaunay diagonal's triangles.
+  const std::vector<Triple> sides(faces.begin() + 2, faces.end());
+  auto on_base = [](const Triple& t) { return t[0] < 4 && t[1] < 4 && t[2] < 4; };
+  const CavityFill flexible = fill_cavity(mesh, verts, sides, on_base);
+  ASSERT_TRUE(flexible.ok);
+  ASSERT_EQ(flexible.region_faces.size(), 2u);
+  for (const Triple& t : flexible.region_faces) {
+    const bool has_c = t[0] == c || t[1] == c || t[2] == c;
+    const bool has_d = t[0] == d || t[1] == d || t[2] == d;
+    EXPECT_TRUE(has_c && has_d);  // on the diagonal c-d
+    // Oriented inward (the apex side): orient3d < 0 with the apex.
+    EXPECT_LT(predicates::orient3d(mesh.point(t[0]), mesh.point(t[1]), mesh.point(t[2]), mesh.point(4)), 0);
+  }
+  double volume = 0;
+  for (const auto& t : flexible.tets)
+    volume += tet_volume(mesh.point(t[0]), mesh.point(t[1]), mesh.point(t[2]), mesh.point(t[3]));
+  // The base quad's area (shoelace) times height 1 over 3.
+  const double area = 0.5 * ((0 * 0 - 2 * 0) + (2 * 2.1 - 2.2 * 0) + (2.2 * 2 - 0 * 2.1) + (0 * 0 - 0 * 2));
+  EXPECT_NEAR(volume, area / 3, 1e-14);
+}
+
+TEST(CavityRecovery, TwistedPrismNeedsTensOfSteinerPointsNotHundreds) {
+  const plc::Plc prism = twisted_prism();
+  const Outcome conforming = recover(prism, false);
+  const Outcome cavity = recover(prism, true);
+  constexpr std::size_t kBound = 30;
+  EXPECT_GT(conforming.steiner, kBound);  // 954 when this test was written
+  EXPECT_LE(cavity.steiner, kBound);
+  EXPECT_GT(cavity.stats.cavities, 0u);
+  EXPECT_EQ(cavity.stats.steiner_on_facets, 0u);
+}
+
+TEST(CavityRecovery, SchoenhardtPolyhedraAndBumpySpheres) {
+  for (double twist : {30.0, -30.0, 10.0, 50.0}) {
+    SCOPED_TRACE(twist);
+    const Outcome o = recover(test::schoenhardt(twist), true);
+    // Turned counterclockwise, the prism is Schoenhardt's: no tetrahedralization without
+    // Steiner points. Turned the other way its diagonals are convex.
+    if (twist > 0) {
+      EXPECT_GT(o.steiner, 0u);
+    }
+  }
+  for (unsigned seed : {1u, 2u, 3u}) {
+    SCOPED_TRACE(seed);
+    const plc::Plc sphere = test::bumpy_sphere(2, 0.3, seed);
+    const Outcome conforming = recover(sphere, false);
+    const Outcome cavity = recover(sphere, true);
+    EXPECT_LE(cavity.steiner, conforming.steiner);
+  }
+}
+
+}  // namespace
+}  // namespace tetmesh::cdt
