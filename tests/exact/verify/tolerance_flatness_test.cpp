@@ -94,9 +94,10 @@ TEST(tetcheck_tolerance, mpi_off_meshed_with_T1e_6_passes_with_tolerance_1e_6) {
   EXPECT_NE(r.out.find("facets_not_planar=0"), std::string::npos) << r.out;
   EXPECT_EQ(r.out.find("FAIL"), std::string::npos) << r.out;
 
-  // The bent facets' bound is their points' distance, not anything: a Steiner point on the
+  // The bent facets' bound is their points' distance, not anything: a point inside the
   // x = -10 side moved outwards by 1e-3 (30 times more than any input point there is off)
-  // fails conformity.
+  // fails conformity. A Steiner point when there is one; since the CDT recovery there is none
+  // on that side, and an input point moved fails as well.
   std::set<std::array<double, 3>> input;  // mpi.off's points
   {
     std::ifstream off(dir + "/mpi.off");
@@ -110,6 +111,25 @@ TEST(tetcheck_tolerance, mpi_off_meshed_with_T1e_6_passes_with_tolerance_1e_6) {
     }
     ASSERT_EQ(input.size(), 90u);
   }
+  // The last input point inside that side (the fallback when no Steiner point is there).
+  long last_side_input = -1;
+  bool steiner_there = false;
+  {
+    std::ifstream nodes(dir + "/mpi.1.node");
+    std::string header;
+    std::getline(nodes, header);
+    std::string row;
+    while (std::getline(nodes, row)) {
+      std::istringstream fields(row);
+      long id;
+      std::array<double, 3> p;
+      if (!(fields >> id >> p[0] >> p[1] >> p[2])) continue;
+      if (!(std::abs(p[0] + 10) < 0.05 && std::abs(p[1]) < 9 && std::abs(p[2]) < 9)) continue;
+      if (!input.count(p)) steiner_there = true;
+      else last_side_input = id;
+    }
+  }
+  if (steiner_there) last_side_input = -1;
   std::ifstream in(dir + "/mpi.1.node");
   std::ofstream out(dir + "/moved.1.node");
   out.precision(17);
@@ -127,8 +147,8 @@ TEST(tetcheck_tolerance, mpi_off_meshed_with_T1e_6_passes_with_tolerance_1e_6) {
       continue;
     }
     std::getline(fields, rest);
-    if (!moved && !input.count(p) && std::abs(p[0] + 10) < 0.05 && std::abs(p[1]) < 9 &&
-        std::abs(p[2]) < 9)
+    if (!moved && std::abs(p[0] + 10) < 0.05 && std::abs(p[1]) < 9 && std::abs(p[2]) < 9 &&
+        (!input.count(p) || id == last_side_input))
       p[0] -= 1e-3, moved = true;
     out << id << " " << p[0] << " " << p[1] << " " << p[2] << rest << "\n";
   }

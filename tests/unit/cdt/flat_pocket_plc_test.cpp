@@ -59,8 +59,10 @@ TEST(FlatPocketPlc, MinusYPeelsTheFlatEarsAndNeedsNoNewPoint) {
   // No Steiner point at all: the loose point is an input point, every part was re-filled from
   // its own corners (after ears), none from a new interior point.
   EXPECT_EQ(out.num_points(), in.num_points());
-  // -Y's recovery split segments and facets (plain -p needs no Steiner point here), and those
-  // points were taken out again.
+  // With the conforming recovery, -Y's recovery (inside its far box) split segments and facets
+  // here, and taking those points out again met the flat pockets. The CDT recovery
+  // (recovery.h) needs no Steiner point here at all, so nothing is taken out any more and the
+  // flat pockets are not reached by this fixture.
   unsigned segment_points = 0, facet_points = 0, put_off = 1;
   const std::size_t at = log.find("  -Y: ");
   ASSERT_NE(at, std::string::npos) << log;
@@ -70,8 +72,7 @@ TEST(FlatPocketPlc, MinusYPeelsTheFlatEarsAndNeedsNoNewPoint) {
                         &segment_points, &facet_points, &put_off),
             3)
       << log.substr(at, 200);
-  EXPECT_GT(segment_points, 0u);
-  EXPECT_GT(facet_points, 0u);
+  EXPECT_EQ(segment_points + facet_points, 0u);
   EXPECT_EQ(put_off, 0u) << "the flat pockets needed new points: " << log.substr(at, 200);
 }
 
