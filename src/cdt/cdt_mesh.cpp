@@ -125,21 +125,36 @@ std::vector<TetId> CdtMesh::star_of_edge(VertexId u, VertexId v) const {
   return out;
 }
 
+// The first tet of a's star holding edge ab, then the ring of tets around that edge (each
+// shares a face a, b, x with the next), which holds every tet with face abc: a few tets instead
+// of most of the star, and no star search at all when ab is an edge but abc no face (missing
+// subfaces). Either side's handle of the face may come back; every caller treats both alike.
 FaceHandle CdtMesh::find_face(VertexId a, VertexId b, VertexId c) const {
-  FaceHandle found = kNoFace;
+  TetId start = -1;
   search_star(a, [&](TetId t) {
     const VertexId* w = mesh_->vertices(t);
-    int hits = 0, other = -1;
-    for (int k = 0; k < 4; ++k) {
-      if (w[k] == a || w[k] == b || w[k] == c)
-        ++hits;
-      else
-        other = k;
-    }
-    if (hits == 3) found = delaunay::face_handle(t, other);
-    return hits == 3;
+    if (w[0] != b && w[1] != b && w[2] != b && w[3] != b) return false;
+    start = t;
+    return true;
   });
-  return found;
+  if (start < 0) return kNoFace;
+  TetId t = start;
+  VertexId came = -2;  // the third vertex of the face we entered t through (none at start)
+  for (std::size_t steps = 0; steps <= mesh_->num_slots(); ++steps) {
+    const VertexId* w = mesh_->vertices(t);
+    int other[2], n = 0;
+    for (int k = 0; k < 4; ++k)
+      if (w[k] != a && w[k] != b) other[n++] = k;
+    for (int i = 0; i < 2; ++i)
+      if (w[other[i]] == c) return delaunay::face_handle(t, other[1 - i]);
+    // Leave through the face a, b, x that we did not come in through (it is opposite the
+    // corner we came through).
+    const int out = w[other[0]] == came ? other[0] : other[1];
+    came = w[other[0] == out ? other[1] : other[0]];
+    t = delaunay::tet_of(mesh_->neighbor(t, out));
+    if (t == start) return kNoFace;
+  }
+  throw Error(ErrorKind::Internal, "CDT: the tets around an edge do not close up");
 }
 
 TetId CdtMesh::some_real_tet() const {
