@@ -46,7 +46,44 @@ int orient_sign(const double* a, const double* b, const double* c, const double*
   return s != 0 ? s : sign(predicates::orient3d(a, b, c, d));
 }
 
+Triple rotated(const Triple& t) {
+  const std::size_t m = t[0] < t[1] ? (t[0] < t[2] ? 0 : 2) : (t[1] < t[2] ? 1 : 2);
+  return {t[m], t[(m + 1) % 3], t[(m + 2) % 3]};
+}
+
 }  // namespace
+
+CavityFill Recovery::cone_fill(VertexId apex, const std::vector<Triple>& base_up, bool below,
+                               const std::vector<Triple>& boundary) const {
+  CavityFill out;
+  std::vector<Triple> sides;
+  for (const Triple& u : base_up) {
+    const Triple b = below ? Triple{u[0], u[2], u[1]} : u;  // oriented into this part
+    if (delaunay::positive_orient(mesh_.point(b[0]), mesh_.point(b[1]), mesh_.point(b[2]),
+                                  mesh_.point(apex)) <= 0)
+      return out;
+    const std::array<VertexId, 4> t{b[0], b[1], b[2], apex};
+    for (int k = 0; k < 3; ++k)
+      sides.push_back(rotated({t[static_cast<std::size_t>(kFaceCorners[k][0])],
+                               t[static_cast<std::size_t>(kFaceCorners[k][1])],
+                               t[static_cast<std::size_t>(kFaceCorners[k][2])]}));
+    out.tets.push_back(t);
+    out.region_faces.push_back(b);
+  }
+  // Faces between two cone tets come in opposite pairs; the others must be the boundary.
+  std::sort(sides.begin(), sides.end());
+  std::vector<Triple> outer;
+  for (const Triple& x : sides)
+    if (!std::binary_search(sides.begin(), sides.end(), rotated({x[0], x[2], x[1]})))
+      outer.push_back(x);
+  std::vector<Triple> expected;
+  for (const Triple& x : boundary) expected.push_back(rotated(x));
+  std::sort(expected.begin(), expected.end());
+  if (std::adjacent_find(outer.begin(), outer.end()) != outer.end() || outer != expected)
+    return out;
+  out.ok = true;
+  return out;
+}
 
 const std::unordered_set<std::uint64_t>& Recovery::subsegment_keys() {
   if (subsegment_keys_version_ != chains_version_) {
@@ -325,11 +362,33 @@ bool Recovery::recover_by_cavity(int facet, int seed) {
       }
     }
     CavityFill fill[2];
+    VertexId apex[2] = {-1, -1};
     for (int part = 0; part < 2; ++part) {
       verts[part].insert(verts[part].end(), region_vertices.begin(), region_vertices.end());
       std::sort(verts[part].begin(), verts[part].end());
       verts[part].erase(std::unique(verts[part].begin(), verts[part].end()), verts[part].end());
-      fill[part] = fill_cavity(mesh_, verts[part], faces[part], on_region);
+      if (verts[part].size() == region_vertices.size() + 1)
+        for (VertexId v : verts[part])
+          if (!in_r(v)) apex[part] = v;
+    }
+    // A part with a single vertex off R (most cavities) is a cone from it over R: filled
+    // directly, over R's subfaces or over the other part's triangulation of R, and checked
+    // the same way (positive tets whose outer faces are exactly the part's boundary).
+    const bool outside_faces = apex[0] >= 0 || apex[1] >= 0 ? !mesh_faces_on_region().empty() : true;
+    for (int part = 0; part < 2; ++part)
+      if (apex[part] < 0 || outside_faces) fill[part] = fill_cavity(mesh_, verts[part], faces[part], on_region);
+    for (int part = 0; part < 2; ++part) {
+      if (apex[part] < 0 || outside_faces) continue;
+      const int other = 1 - part;
+      std::vector<Triple> base = up;
+      if (apex[other] < 0) {
+        if (!fill[other].ok) continue;
+        base = fill[other].region_faces;
+        if (other == 1)
+          for (Triple& t : base) std::swap(t[1], t[2]);
+      }
+      fill[part] = cone_fill(apex[part], base, part == 1, faces[part]);
+      if (!fill[part].ok) fill[part] = fill_cavity(mesh_, verts[part], faces[part], on_region);
     }
     if (fill[0].ok && fill[1].ok) {
       // Both fills must meet on one triangulation of R.
