@@ -288,38 +288,44 @@ double tet_shape(const CdtMesh& mesh, const FillTet& t) {
 
 bool fill_by_corner_cone(const CdtMesh& mesh, const std::vector<FillTri>& faces,
                          std::vector<FillTet>& out) {
+  // The corners in the order they appear; the best cone wins, the smallest corner id among
+  // equally good ones (as a scan over sorted corners would pick).
+  PairTable seen(3 * faces.size());
   std::vector<VertexId> corners;
   for (const FillTri& f : faces)
-    for (VertexId v : f) corners.push_back(v);
-  std::sort(corners.begin(), corners.end());
-  corners.erase(std::unique(corners.begin(), corners.end()), corners.end());
-  std::vector<FillTet> best;
+    for (VertexId v : f)
+      if (!seen.contains(v, v)) {
+        seen.add(v, v, 0);
+        corners.push_back(v);
+      }
+  auto sees = [&](const FillTri& f, VertexId v) {
+    return has_corner(f, v) || delaunay::positive_orient(mesh.point(f[0]), mesh.point(f[1]),
+                                                         mesh.point(f[2]), mesh.point(v)) > 0;
+  };
+  VertexId best = -1;
   double best_shape = -1;
+  std::size_t blocker = 0;  // the face that turned the last corner down: most often the next's
   for (VertexId v : corners) {
-    bool ok = true;
-    for (const FillTri& f : faces)
-      if (!has_corner(f, v) &&
-          delaunay::positive_orient(mesh.point(f[0]), mesh.point(f[1]), mesh.point(f[2]),
-                                    mesh.point(v)) <= 0) {
+    bool ok = blocker >= faces.size() || sees(faces[blocker], v);
+    for (std::size_t i = 0; ok && i < faces.size(); ++i)
+      if (!sees(faces[i], v)) {
         ok = false;
-        break;
+        blocker = i;
       }
     if (!ok) continue;
-    std::vector<FillTet> cone;
     double worst = 1e300;
-    for (const FillTri& f : faces) {
-      if (has_corner(f, v)) continue;
-      cone.push_back({f[0], f[1], f[2], v});
-      worst = std::min(worst, tet_shape(mesh, cone.back()));
-    }
-    if (worst > best_shape) {
+    for (const FillTri& f : faces)
+      if (!has_corner(f, v)) worst = std::min(worst, tet_shape(mesh, {f[0], f[1], f[2], v}));
+    if (worst > best_shape || (worst == best_shape && v < best)) {
       best_shape = worst;
-      best = cone;
+      best = v;
     }
   }
-  if (best.empty()) return false;
-  out.insert(out.end(), best.begin(), best.end());
-  return true;
+  if (best_shape < 0) return false;
+  const std::size_t before = out.size();
+  for (const FillTri& f : faces)
+    if (!has_corner(f, best)) out.push_back({f[0], f[1], f[2], best});
+  return out.size() > before;
 }
 
 bool peel_ear(const CdtMesh& mesh, std::vector<FillTri>& faces, std::vector<FillTet>& out) {
