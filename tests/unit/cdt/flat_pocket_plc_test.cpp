@@ -1,12 +1,14 @@
-// -Y's flat pockets (cdt/fill_polyhedron.h) on a generated PLC: a 2 x 1 x 1 box with one loose
-// point 1e-8 above its bottom, near the front edge. -Y's recovery splits the bottom and the
-// edges around the point; -Y takes those Steiner points out again, and in the stars of the
-// removed points a face to the loose point almost, not exactly, coincides with a bottom fan
-// triangle beside it (the ear tet between them has shape ~1e-8), so no corner sees the whole
-// part: the ears are peeled off first, and then a corner cone fits without any new point.
-// Checked once by disabling ear peeling (remove_boundary_vertex.cpp, not committed): -Y then
-// had to put 4 interior points into those parts (and took them out again). The FlatPocket
-// tests of keep_boundary_test.cpp use a part captured from anchor.off instead.
+// -Y's flat pockets (cdt/fill_polyhedron.h) on a generated PLC: a pentagonal prism whose top is
+// turned by 30 degrees, each side quad cut along a diagonal (reflex edges, so segments need
+// Steiner points), with one loose point 8.6e-9 inside the side triangle 3-9-8. -Y takes the 6
+// segment Steiner points of the recovery out again; in one removed point's star a face to the
+// loose point almost, not exactly, coincides with a fan triangle on 3-9-8 (the ear tet between
+// them has shape ~5e-10), so no corner sees the whole part: ears are peeled off first, then a
+// cone fits, and the mesh keeps 1 interior Steiner point. Checked by disabling ear peeling
+// (remove_boundary_vertex.cpp, not committed): -Y then needs 2 interior points and the first
+// test fails. (A box with a loose point 1e-8 above its bottom met flat pockets under the
+// conforming recovery; the CDT recovery needs no Steiner point there.) The FlatPocket tests of
+// keep_boundary_test.cpp use a part captured from anchor.off instead.
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -24,14 +26,24 @@ namespace tetmesh::test {
 namespace {
 
 const char* const kPoly =
-    "# a 2 x 1 x 1 box and a loose point 1e-8 above its bottom, 0.05 behind its front edge\n"
-    "9 3 0 0\n"
-    "1 0 0 0\n2 2 0 0\n3 2 1 0\n4 0 1 0\n"
-    "5 0 0 1\n6 2 0 1\n7 2 1 1\n8 0 1 1\n"
-    "9 0.9 0.05 1e-08\n"
-    "6 1\n"
-    "1 0 1\n4 1 2 3 4\n1 0 2\n4 5 6 7 8\n1 0 3\n4 1 2 6 5\n"
-    "1 0 4\n4 2 3 7 6\n1 0 5\n4 3 4 8 7\n1 0 6\n4 4 1 5 8\n"
+    "# pentagonal prism, top turned by 30 degrees, a loose point 8.6e-9 inside side 3-9-8\n"
+    "11 3 0 0\n"
+    "1 1.0 0.0 0.0\n"
+    "2 0.30901699437494745 0.9510565162951535 0.0\n"
+    "3 -0.8090169943749473 0.5877852522924732 0.0\n"
+    "4 -0.8090169943749476 -0.587785252292473 0.0\n"
+    "5 0.30901699437494723 -0.9510565162951536 0.0\n"
+    "6 0.8660254037844387 0.49999999999999994 1.5\n"
+    "7 -0.20791169081775912 0.9781476007338057 1.5\n"
+    "8 -0.9945218953682733 0.10452846326765373 1.5\n"
+    "9 -0.4067366430758001 -0.913545457642601 1.5\n"
+    "10 0.7431448254773942 -0.6691306063588581 1.5\n"
+    "11 -0.6679846057009903 -0.03591167340405201 0.7073829475031645\n"
+    "12 1\n"
+    "1 0 1\n5 1 2 3 4 5\n1 0 2\n5 6 7 8 9 10\n"
+    "1 0 3\n3 1 2 7\n1 0 4\n3 1 7 6\n1 0 5\n3 2 3 8\n1 0 6\n3 2 8 7\n"
+    "1 0 7\n3 3 4 9\n1 0 8\n3 3 9 8\n1 0 9\n3 4 5 10\n1 0 10\n3 4 10 9\n"
+    "1 0 11\n3 5 1 6\n1 0 12\n3 5 6 10\n"
     "0\n0\n";
 
 std::string write_poly_file() {
@@ -41,12 +53,12 @@ std::string write_poly_file() {
   return path;
 }
 
-TEST(FlatPocketPlc, MinusYPeelsTheFlatEarsAndNeedsNoNewPoint) {
+TEST(FlatPocketPlc, MinusYPeelsTheFlatEarsAndNeedsOneInteriorPoint) {
   const std::string path = write_poly_file();
   MeshData in;
   io::read_poly(path, in);
   std::filesystem::remove(path);
-  ASSERT_EQ(in.num_points(), 9u);
+  ASSERT_EQ(in.num_points(), 11u);
   const Expected e = expected_from_plc(in);
 
   std::string log;
@@ -56,14 +68,9 @@ TEST(FlatPocketPlc, MinusYPeelsTheFlatEarsAndNeedsNoNewPoint) {
   });
   const std::vector<std::string> problems = check_plc_mesh(in, out, e);
   EXPECT_TRUE(problems.empty()) << problems.front();
-  // No Steiner point at all: the loose point is an input point, every part was re-filled from
-  // its own corners (after ears), none from a new interior point.
-  EXPECT_EQ(out.num_points(), in.num_points());
-  // With the conforming recovery, -Y's recovery (inside its far box) split segments and facets
-  // here, and taking those points out again met the flat pockets. The CDT recovery
-  // (recovery.h) needs no Steiner point here at all, so nothing is taken out any more and the
-  // flat pockets are not reached by this fixture.
-  unsigned segment_points = 0, facet_points = 0, put_off = 1;
+  // -Y took the recovery's segment points out again; one part of a star needed a new interior
+  // point, the flat ones were peeled instead (without ears: 2 interior points).
+  unsigned segment_points = 0, facet_points = 0, put_off = 0;
   const std::size_t at = log.find("  -Y: ");
   ASSERT_NE(at, std::string::npos) << log;
   ASSERT_EQ(std::sscanf(log.c_str() + at,
@@ -72,8 +79,9 @@ TEST(FlatPocketPlc, MinusYPeelsTheFlatEarsAndNeedsNoNewPoint) {
                         &segment_points, &facet_points, &put_off),
             3)
       << log.substr(at, 200);
-  EXPECT_EQ(segment_points + facet_points, 0u);
-  EXPECT_EQ(put_off, 0u) << "the flat pockets needed new points: " << log.substr(at, 200);
+  EXPECT_GT(segment_points, 0u) << log.substr(at, 200);
+  EXPECT_EQ(put_off, 1u) << "the flat pockets needed new points: " << log.substr(at, 200);
+  EXPECT_EQ(out.num_points(), in.num_points() + 1);
 }
 
 // The CLI's -pYCC: CGAL's exact verification of the same mesh (validity, volume, conformity,
