@@ -156,9 +156,22 @@ Domain carve_domain(const CdtMesh& mesh, const plc::Plc& plc,
   for (std::size_t r = 0; r + 4 < plc.regions.size(); r += 5) {
     const TetId t = locate_off_facets(mesh, plc, subfaces, &plc.regions[r], "region", r / 5);
     const int id = region[static_cast<std::size_t>(t)];
-    if (id < 0) continue;  // a region point outside the domain marks nothing
-    d.attribute[static_cast<std::size_t>(id)] = plc.regions[r + 3];
-    d.has_attribute[static_cast<std::size_t>(id)] = 1;
+    if (id >= 0) {
+      d.attribute[static_cast<std::size_t>(id)] = plc.regions[r + 3];
+      d.has_attribute[static_cast<std::size_t>(id)] = 1;
+      continue;
+    }
+    // Outside the domain or in a hole, the point gives its attribute to no region: with -A
+    // that is a mistake in the input (tetgen 1.5 crashes on it), so it is refused by name.
+    if (region_mode >= 1) {
+      const double* p = &plc.regions[r];
+      throw Error(ErrorKind::Input,
+                  "region point " + std::to_string(r / 5 + static_cast<std::size_t>(plc.first_number)) +
+                      " (" + io::c_number(p[0], 'g', 17) + ", " + io::c_number(p[1], 'g', 17) +
+                      ", " + io::c_number(p[2], 'g', 17) +
+                      ") lies outside the domain or in a hole, so its attribute marks no "
+                      "region; move it inside the region it is meant for");
+    }
   }
   if (region_mode >= 2) {
     // -AA: regions without a listed attribute get 1, 2, 3, ... skipping listed values.

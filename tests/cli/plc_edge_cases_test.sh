@@ -83,4 +83,18 @@ expect_rc 0 "-pJ boeing.off"
 run "$TETCHECK" "$WORK/boeing.1" --plc "$WORK/boeing.off" --cdt
 expect_rc 0 "tetcheck --plc on the -J mesh with unused duplicate points"
 
+# A region point outside the domain gives its attribute to no region: with -A/-AA it is
+# refused by name (exit 3; tetgen 1.5 crashes on it; -pAAC failed the region check with exit 6
+# before); without -A region points do nothing and the PLC meshes. The twisted prism
+# regression's region point lies outside the prism.
+zcat "$SRC/corpora/regressions/twisted-prism-steiner-blowup.poly.gz" >"$WORK/prism.poly"
+run "$TETMESH" -pAAC "$WORK/prism.poly"
+expect_rc 3 "-pAAC with a region point outside the domain"
+expect_err "region point 0 (2.5, 6, 6) lies outside the domain or in a hole" \
+  "the refusal names the region point"
+[ "$(grep -c . <<<"$err")" -eq 1 ] || fail "the refusal is one line"
+[ ! -e "$WORK/prism.1.ele" ] || fail "no mesh written for the refused -pAA run"
+run "$TETMESH" -pCQ "$WORK/prism.poly"
+expect_rc 0 "-pC without -A ignores the region point"
+
 finish
