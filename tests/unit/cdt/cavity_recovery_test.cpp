@@ -11,6 +11,7 @@
 #include "cdt/cdt_mesh.h"
 #include "cdt/recovery.h"
 #include "plc_fixtures.h"
+#include "recovery_checks.h"
 #include "predicates/predicates.h"
 
 namespace tetmesh::cdt {
@@ -20,16 +21,7 @@ using Triple = std::array<VertexId, 3>;
 
 bool no_region(const Triple&) { return false; }
 
-double tet_volume(const double* a, const double* b, const double* c, const double* d) {
-  double u[3], v[3], w[3];
-  for (int k = 0; k < 3; ++k) {
-    u[k] = b[k] - a[k];
-    v[k] = c[k] - a[k];
-    w[k] = d[k] - a[k];
-  }
-  return (u[0] * (v[1] * w[2] - v[2] * w[1]) - u[1] * (v[0] * w[2] - v[2] * w[0]) +
-          u[2] * (v[0] * w[1] - v[1] * w[0])) / 6;
-}
+using test::tet_volume;
 
 // The 6-point twisted prism of corpora/regressions/twisted-prism-steiner-blowup.poly.gz: the
 // conforming recovery put 954 Steiner points into it.
@@ -51,46 +43,15 @@ double surface_volume(const plc::Plc& p) {
   return std::fabs(v);
 }
 
-struct Outcome {
-  std::size_t steiner = 0;
-  RecoveryStats stats;
-};
+using Outcome = test::Recovered;
 
-// Recovers with or without cavities and checks what any correct result must satisfy: a valid
-// mesh, every subsegment an edge, every subface a marked face, the constrained Delaunay
-// property, positive kept tets filling the PLC's volume.
+// Recovers with or without cavities, checks what any correct result must satisfy
+// (recovery_checks.h), and that the kept tets fill the PLC's volume.
 Outcome recover(const plc::Plc& plc, bool cavity) {
-  CdtMesh mesh(plc.points);
-  Recovery recovery(plc, mesh, -1);
-  recovery.set_cavity_recovery(cavity);
-  recovery.run();
-  EXPECT_EQ(mesh.tets().check(), "");
-  for (const auto& chain : recovery.segment_chains())
-    for (std::size_t i = 0; i + 1 < chain.size(); ++i)
-      EXPECT_TRUE(mesh.find_edge(chain[i], chain[i + 1]));
-  for (const auto& list : recovery.facet_subfaces())
-    for (int id : list) {
-      const Subface& sf = recovery.subfaces()[static_cast<std::size_t>(id)];
-      const FaceHandle h = mesh.find_face(sf.v[0], sf.v[1], sf.v[2]);
-      EXPECT_NE(h, delaunay::kNoFace);
-      if (h != delaunay::kNoFace) {
-        EXPECT_NE(mesh.face_mark(h), kNoSubface);
-      }
-    }
-  const Domain d = carve_domain(mesh, plc, recovery.subfaces(), 0);
-  const CdtCheck cdt = check_constrained_delaunay(mesh, d);
-  EXPECT_EQ(cdt.violations, 0u) << cdt.first;
-  double volume = 0;
-  for (std::size_t t = 0; t < d.region.size(); ++t) {
-    if (d.region[t] < 0) continue;
-    const VertexId* c = mesh.tets().vertices(static_cast<TetId>(t));
-    EXPECT_LT(predicates::orient3d(mesh.point(c[0]), mesh.point(c[1]), mesh.point(c[2]),
-                                   mesh.point(c[3])), 0);  // positive (tet_mesh.h)
-    volume += tet_volume(mesh.point(c[0]), mesh.point(c[1]), mesh.point(c[2]), mesh.point(c[3]));
-  }
+  const Outcome r = test::recover_and_check(plc, cavity);
   const double expected = surface_volume(plc);
-  EXPECT_NEAR(volume, expected, 1e-12 * expected);
-  return {mesh.num_points() - mesh.num_input_points(), recovery.stats()};
+  EXPECT_NEAR(r.volume, expected, 1e-12 * expected);
+  return r;
 }
 
 TEST(CavityFill, FillsAnOctahedronAndRefusesAnOpenSurface) {

@@ -8,61 +8,18 @@
 #include "cdt/cdt_mesh.h"
 #include "cdt/recovery.h"
 #include "plc_fixtures.h"
+#include "recovery_checks.h"
 #include "predicates/predicates.h"
 #include "tetmesh/error.h"
 
 namespace tetmesh::cdt {
 namespace {
 
-struct Meshed {
-  double volume = 0;
-  std::size_t tets = 0;
-  std::size_t steiner = 0;
-};
+using Meshed = test::Recovered;
+using test::tet_volume;
 
-double tet_volume(const double* a, const double* b, const double* c, const double* d) {
-  double u[3], v[3], w[3];
-  for (int k = 0; k < 3; ++k) {
-    u[k] = b[k] - a[k];
-    v[k] = c[k] - a[k];
-    w[k] = d[k] - a[k];
-  }
-  return (u[0] * (v[1] * w[2] - v[2] * w[1]) - u[1] * (v[0] * w[2] - v[2] * w[0]) +
-          u[2] * (v[0] * w[1] - v[1] * w[0])) / 6;
-}
-
-// Recovers, carves, and checks what any correct CDT must satisfy: a valid mesh, every current
-// subface a marked face, every subsegment an edge, positive kept tets.
-Meshed recover(const plc::Plc& plc) {
-  CdtMesh mesh(plc.points);
-  Recovery recovery(plc, mesh, -1);
-  recovery.run();
-  EXPECT_EQ(mesh.tets().check(), "");
-  for (const auto& chain : recovery.segment_chains())
-    for (std::size_t i = 0; i + 1 < chain.size(); ++i)
-      EXPECT_TRUE(mesh.find_edge(chain[i], chain[i + 1]));
-  for (const auto& list : recovery.facet_subfaces())
-    for (int id : list) {
-      const Subface& sf = recovery.subfaces()[static_cast<std::size_t>(id)];
-      const FaceHandle h = mesh.find_face(sf.v[0], sf.v[1], sf.v[2]);
-      EXPECT_NE(h, delaunay::kNoFace);
-      if (h != delaunay::kNoFace) EXPECT_NE(mesh.face_mark(h), kNoSubface);
-    }
-  const Domain d = carve_domain(mesh, plc, recovery.subfaces(), 0);
-  const CdtCheck cdt = check_constrained_delaunay(mesh, d);
-  EXPECT_EQ(cdt.violations, 0u) << cdt.first;
-  Meshed m;
-  for (std::size_t t = 0; t < d.region.size(); ++t) {
-    if (d.region[t] < 0) continue;
-    const VertexId* c = mesh.tets().vertices(static_cast<TetId>(t));
-    const double v = tet_volume(mesh.point(c[0]), mesh.point(c[1]), mesh.point(c[2]), mesh.point(c[3]));
-    EXPECT_GT(v, 0);
-    m.volume += v;
-    ++m.tets;
-  }
-  m.steiner = mesh.num_points() - mesh.num_input_points();
-  return m;
-}
+// Recovers, carves, and checks what any correct CDT must satisfy (recovery_checks.h).
+Meshed recover(const plc::Plc& plc) { return test::recover_and_check(plc); }
 
 TEST(Recovery, CubeNeedsNoSteinerPoints) {
   const Meshed m = recover(test::cube());
