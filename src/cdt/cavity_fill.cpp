@@ -145,4 +145,36 @@ CavityFill fill_cavity(const CdtMesh& mesh, const std::vector<VertexId>& vertice
   return out;
 }
 
+CavityFill cone_fill(const CdtMesh& mesh, VertexId apex, const std::vector<Triple>& base_up,
+                     bool below, const std::vector<Triple>& boundary) {
+  CavityFill out;
+  std::vector<Triple> sides;
+  for (const Triple& u : base_up) {
+    const Triple b = below ? Triple{u[0], u[2], u[1]} : u;  // oriented into the cavity
+    if (delaunay::positive_orient(mesh.point(b[0]), mesh.point(b[1]), mesh.point(b[2]),
+                                  mesh.point(apex)) <= 0)
+      return out;
+    const std::array<VertexId, 4> t{b[0], b[1], b[2], apex};
+    for (int k = 0; k < 3; ++k)
+      sides.push_back(rotated({t[static_cast<std::size_t>(kFaceCorners[k][0])],
+                               t[static_cast<std::size_t>(kFaceCorners[k][1])],
+                               t[static_cast<std::size_t>(kFaceCorners[k][2])]}));
+    out.tets.push_back(t);
+    out.region_faces.push_back(b);
+  }
+  // Faces between two cone tets come in opposite pairs; the others must be the boundary.
+  std::sort(sides.begin(), sides.end());
+  std::vector<Triple> outer;
+  for (const Triple& x : sides)
+    if (!std::binary_search(sides.begin(), sides.end(), rotated({x[0], x[2], x[1]})))
+      outer.push_back(x);
+  std::vector<Triple> expected;
+  for (const Triple& x : boundary) expected.push_back(rotated(x));
+  std::sort(expected.begin(), expected.end());
+  if (std::adjacent_find(outer.begin(), outer.end()) != outer.end() || outer != expected)
+    return out;
+  out.ok = true;
+  return out;
+}
+
 }  // namespace tetmesh::cdt

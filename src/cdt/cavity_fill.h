@@ -32,8 +32,18 @@ struct CavityFill {
 };
 
 // `vertices`: every vertex of the cavity (on its boundary or strictly inside), distinct.
+// A cavity with one vertex off the region (most of them) is filled faster by cone_fill.
 CavityFill fill_cavity(const CdtMesh& mesh, const std::vector<VertexId>& vertices,
                        const std::vector<std::array<VertexId, 3>>& boundary,
                        const std::function<bool(const std::array<VertexId, 3>&)>& on_region);
+
+// A cavity with one vertex `apex` off the region: the cone from it over `base_up`, a
+// triangulation of the region (triangles oriented towards the upper side; `below`: the cavity
+// is under the facet, so they are turned to face it). Ok when every cone tet is positive and
+// their outer faces are exactly `boundary` (inward, as fill_cavity takes it); then
+// region_faces is the base, oriented into the cavity. No Delaunay build, no `missing`.
+CavityFill cone_fill(const CdtMesh& mesh, VertexId apex,
+                     const std::vector<std::array<VertexId, 3>>& base_up, bool below,
+                     const std::vector<std::array<VertexId, 3>>& boundary);
 
 }  // namespace tetmesh::cdt

@@ -39,7 +39,7 @@
 #include <unordered_set>
 #include <vector>
 
-#include "cdt/cavity_fill.h"
+#include "cdt/cavity_region.h"
 #include "cdt/cdt_mesh.h"
 #include "plc/plc.h"
 #include "plc/triangulate_2d.h"
@@ -111,11 +111,10 @@ class Recovery {
   // cavity_recovery.cpp: retriangulates the cavity of the missing region around `subface`;
   // false (nothing changed) when it cannot.
   bool recover_by_cavity(int facet, int subface);
-  // A part of a cavity with one vertex off the region: the cone from `apex` over `base_up`
-  // (upward triangles; `below`: the part under the facet), when its tets are positive and
-  // their outer faces are exactly `boundary` (inward, as fill_cavity takes them).
-  CavityFill cone_fill(VertexId apex, const std::vector<std::array<VertexId, 3>>& base_up,
-                       bool below, const std::vector<std::array<VertexId, 3>>& boundary) const;
+  // Makes `faces` (upward, triangulating the region) the facet's subfaces there, in place of
+  // the region's, when they differ from them.
+  void adopt_region_triangulation(int facet, const MissingRegion& region,
+                                  const std::vector<std::array<VertexId, 3>>& faces);
   // Every subsegment's edge_key, rebuilt when a chain changed.
   const std::unordered_set<std::uint64_t>& subsegment_keys();
   // find_edge / find_face, skipped when nothing touched the item since it was last found.
