@@ -167,7 +167,7 @@ bool Recovery::recover_by_cavity(int facet, int seed) {
 
   // 6.
   if (!keeps_everything(mesh_, *cavity, fresh, subsegments)) return false;
-  mesh_.replace_tets(cavity->tets, fresh);
+  for (TetId t : mesh_.replace_tets(cavity->tets, fresh)) fill_tets_.push_back(t);
   adopt_region_triangulation(facet, *region, region_faces);
   ++stats_.cavities;
   stats_.cavity_tets += fresh.size();

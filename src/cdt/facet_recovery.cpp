@@ -307,6 +307,19 @@ bool Recovery::recover_facets() {
   return changed;
 }
 
+std::vector<TetId> Recovery::tets_near_fills() const {
+  const delaunay::TetMesh& m = mesh_.tets();
+  std::vector<TetId> out;
+  for (TetId t : fill_tets_) {
+    if (m.is_dead(t)) continue;  // replaced by a later fill, whose tets are listed too
+    out.push_back(t);
+    for (int k = 0; k < 4; ++k) out.push_back(delaunay::tet_of(m.neighbor(t, k)));
+  }
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+  return out;
+}
+
 void Recovery::run() {
   progress_.begin("segments", chains_.size());
   recover_segments(true);
@@ -338,7 +351,13 @@ void Recovery::run() {
   // constrained insertion, or a cavity fill, may leave faces to flip (the fills are the CDT in
   // exact arithmetic, but their perturbation is their own; the flips are cheap).
   if (stats_.shrunk_cavities == 0 && not_cdt_steps_ == 0 && stats_.cavities == 0) return;
-  const FlipStats flips = restore_delaunay(mesh_, chains_);
+  // With cavity fills alone (no insertion after the first: each would count in
+  // not_cdt_steps_), every face without a fill tet on either side is one of the Delaunay mesh
+  // before the fills: only the fills' tets and their neighbours need looking at.
+  std::vector<TetId> near_fills;
+  const bool fills_only = stats_.shrunk_cavities == 0 && not_cdt_steps_ == 0;
+  if (fills_only) near_fills = tets_near_fills();
+  const FlipStats flips = restore_delaunay(mesh_, chains_, false, fills_only ? &near_fills : nullptr);
   stats_.flips23 = flips.flips23;
   stats_.flips32 = flips.flips32;
   stats_.unflippable = flips.stuck;

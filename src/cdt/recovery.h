@@ -125,6 +125,8 @@ class Recovery {
   // holds p (in the facet's projection) and, for a split of subsegment a-b, those on a-b.
   void unmark_facet_subfaces_near(int facet, const double* p, VertexId a, VertexId b);
   void charge_steiner_point();
+  // The live tets the cavity fills made and their neighbours, ascending (facet_recovery.cpp).
+  std::vector<TetId> tets_near_fills() const;
 
   const plc::Plc& plc_;
   CdtMesh& mesh_;
@@ -149,6 +151,7 @@ class Recovery {
   bool cavity_ = true;
   // Constrained insertions and enlarged cavities: after any, the flips of restore_delaunay run.
   std::size_t not_cdt_steps_ = 0;
+  std::vector<TetId> fill_tets_;  // every tet a cavity fill made (some replaced since)
   std::unordered_set<std::uint64_t> subsegment_keys_;
   std::int64_t chains_version_ = 0, subsegment_keys_version_ = -1;  // split_subsegment bumps
   RecoveryStats stats_;

@@ -23,10 +23,15 @@ class Flipper {
         subsegments_.insert(edge_key(chain[i], chain[i + 1]));
   }
 
-  FlipStats run() {
+  FlipStats run(const std::vector<TetId>* only) {
     const delaunay::TetMesh& m = mesh_.tets();
-    for (std::size_t t = 0; t < m.num_slots(); ++t)
-      if (!m.is_dead(static_cast<TetId>(t))) push_faces(static_cast<TetId>(t));
+    if (only) {
+      for (TetId t : *only)
+        if (!m.is_dead(t)) push_faces(t);
+    } else {
+      for (std::size_t t = 0; t < m.num_slots(); ++t)
+        if (!m.is_dead(static_cast<TetId>(t))) push_faces(static_cast<TetId>(t));
+    }
     const std::size_t budget = 100 * m.num_slots() + 1000;
     std::size_t flips = 0;
     while (!stack_.empty() && flips < budget) {
@@ -183,8 +188,8 @@ class Flipper {
 }  // namespace
 
 FlipStats restore_delaunay(CdtMesh& mesh, const std::vector<std::vector<VertexId>>& chains,
-                           bool flips44) {
-  return Flipper(mesh, chains, flips44).run();
+                           bool flips44, const std::vector<TetId>* only) {
+  return Flipper(mesh, chains, flips44).run(only);
 }
 
 }  // namespace tetmesh::cdt

@@ -24,7 +24,11 @@ struct FlipStats {
 // segment_chains: the vertex chain of every segment (their consecutive pairs are subsegments).
 // flips44: also 4-4 flips, where the two tets and an edge of their face are coplanar with the
 // apexes (used after -Y's removals; plain -p keeps the 2-3 and 3-2 flips only).
+// only (when given): ascending tet ids, the only tets with a face that may not be locally
+// Delaunay (every other face must be). The flips then start from their faces alone, in the
+// order the sweep over all tets would meet them, so the result is the same, without an
+// insphere test for every face of the mesh.
 FlipStats restore_delaunay(CdtMesh& mesh, const std::vector<std::vector<VertexId>>& segment_chains,
-                           bool flips44 = false);
+                           bool flips44 = false, const std::vector<TetId>* only = nullptr);
 
 }  // namespace tetmesh::cdt
