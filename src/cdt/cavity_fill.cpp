@@ -30,7 +30,8 @@ Triple sorted(Triple t) {
 
 CavityFill fill_cavity(const CdtMesh& mesh, const std::vector<VertexId>& vertices,
                        const std::vector<std::array<VertexId, 3>>& boundary,
-                       const std::function<bool(const std::array<VertexId, 3>&)>& on_region) {
+                       const std::function<bool(const std::array<VertexId, 3>&)>& on_region,
+                       delaunay::DelaunayBuilder* builder) {
   CavityFill out;
   if (vertices.size() < 4 || boundary.empty()) return out;
   std::vector<double> xyz;
@@ -70,16 +71,15 @@ CavityFill fill_cavity(const CdtMesh& mesh, const std::vector<VertexId>& vertice
     return it != faces.end() && it->key == key ? &*it : nullptr;
   };
 
-  delaunay::BuildOptions build;
-  build.threads = 1;
-  build.parallel_min = static_cast<std::size_t>(-1);
-  std::optional<delaunay::DelaunayResult> dt;
+  std::optional<delaunay::DelaunayBuilder> own_builder;
+  if (!builder) builder = &own_builder.emplace();
+  const delaunay::TetMesh* built = nullptr;
   try {
-    dt.emplace(delaunay::build_delaunay(xyz.data(), vertices.size(), build));
+    built = &builder->build(xyz.data(), vertices.size());
   } catch (const Error&) {
     return out;  // flat vertex set: no cavity to fill
   }
-  const delaunay::TetMesh& m = dt->mesh;
+  const delaunay::TetMesh& m = *built;
 
   // The tet on the inner side of each boundary triangle.
   std::vector<TetId> inner(faces.size(), -1);

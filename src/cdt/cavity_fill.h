@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "cdt/cdt_mesh.h"
+#include "delaunay/build_delaunay.h"
 
 namespace tetmesh::cdt {
 
@@ -33,9 +34,12 @@ struct CavityFill {
 
 // `vertices`: every vertex of the cavity (on its boundary or strictly inside), distinct.
 // A cavity with one vertex off the region (most of them) is filled faster by cone_fill.
+// `builder` (may be null: a builder for this call alone) makes the Delaunay tetrahedralization;
+// one builder for many fills saves mapping a new mesh for each.
 CavityFill fill_cavity(const CdtMesh& mesh, const std::vector<VertexId>& vertices,
                        const std::vector<std::array<VertexId, 3>>& boundary,
-                       const std::function<bool(const std::array<VertexId, 3>&)>& on_region);
+                       const std::function<bool(const std::array<VertexId, 3>&)>& on_region,
+                       delaunay::DelaunayBuilder* builder = nullptr);
 
 // A cavity with one vertex `apex` off the region: the cone from it over `base_up`, a
 // triangulation of the region (triangles oriented towards the upper side; `below`: the cavity

@@ -40,11 +40,11 @@ constexpr int kMaxEnlargements = 64;
 // subfaces, or over the other part's Delaunay triangulation of R when that part has no apex;
 // a cone that fails its check falls back to the Delaunay fill.
 void fill_parts(const CdtMesh& mesh, const CavityParts& parts, const MissingRegion& region,
-                bool cones, CavityFill fill[2]) {
+                bool cones, delaunay::DelaunayBuilder& builder, CavityFill fill[2]) {
   auto on_region = [&](const Triple& t) { return region.covers(t); };
   for (int part = 0; part < 2; ++part)
     if (parts.apex[part] < 0 || !cones)
-      fill[part] = fill_cavity(mesh, parts.vertices[part], parts.boundary[part], on_region);
+      fill[part] = fill_cavity(mesh, parts.vertices[part], parts.boundary[part], on_region, &builder);
   if (!cones) return;
   for (int part = 0; part < 2; ++part) {
     if (parts.apex[part] < 0) continue;
@@ -58,7 +58,7 @@ void fill_parts(const CdtMesh& mesh, const CavityParts& parts, const MissingRegi
     }
     fill[part] = cone_fill(mesh, parts.apex[part], base, part == 1, parts.boundary[part]);
     if (!fill[part].ok)
-      fill[part] = fill_cavity(mesh, parts.vertices[part], parts.boundary[part], on_region);
+      fill[part] = fill_cavity(mesh, parts.vertices[part], parts.boundary[part], on_region, &builder);
   }
 }
 
@@ -153,7 +153,7 @@ bool Recovery::recover_by_cavity(int facet, int seed) {
     };
     const bool has_apex = parts->apex[0] >= 0 || parts->apex[1] >= 0;
     CavityFill fill[2];
-    fill_parts(mesh_, *parts, *region, has_apex && outside().empty(), fill);
+    fill_parts(mesh_, *parts, *region, has_apex && outside().empty(), fill_builder_, fill);
     if (fill[0].ok && fill[1].ok) {
       std::optional<std::vector<Triple>> faces = shared_triangulation(fill, *region, outside());
       if (!faces) return false;

@@ -41,6 +41,7 @@
 
 #include "cdt/cavity_region.h"
 #include "cdt/cdt_mesh.h"
+#include "delaunay/build_delaunay.h"
 #include "plc/plc.h"
 #include "plc/triangulate_2d.h"
 #include "report/progress.h"
@@ -152,6 +153,7 @@ class Recovery {
   // Constrained insertions and enlarged cavities: after any, the flips of restore_delaunay run.
   std::size_t not_cdt_steps_ = 0;
   std::vector<TetId> fill_tets_;  // every tet a cavity fill made (some replaced since)
+  delaunay::DelaunayBuilder fill_builder_;  // the cavity fills' Delaunay builds
   std::unordered_set<std::uint64_t> subsegment_keys_;
   std::int64_t chains_version_ = 0, subsegment_keys_version_ = -1;  // split_subsegment bumps
   RecoveryStats stats_;

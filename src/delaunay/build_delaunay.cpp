@@ -128,7 +128,69 @@ void keep_earliest_duplicates(const std::vector<VertexId>& dup, std::vector<std:
     if (static_cast<std::size_t>(earliest[j]) != j) order[j] = order[static_cast<std::size_t>(earliest[j])];
 }
 
+// The first tet from vertices 0-3 of `mesh` (its point array in insertion order, the first
+// four spanning a non-flat tet) and its four ghosts; returns the real tet.
+TetId start_mesh(TetMesh& mesh) {
+  VertexId v[4] = {0, 1, 2, 3};
+  if (positive_orient(mesh.point(v[0]), mesh.point(v[1]), mesh.point(v[2]), mesh.point(v[3])) < 0)
+    std::swap(v[0], v[1]);
+  TetId tets[5];
+  tets[0] = mesh.new_tet();
+  std::copy(v, v + 4, mesh.vertices(tets[0]));
+  for (int f = 0; f < 4; ++f) {
+    // The ghost tet behind face f: the face reversed (so the ghost is on the far side) + ghost.
+    tets[f + 1] = mesh.new_tet();
+    VertexId* g = mesh.vertices(tets[f + 1]);
+    g[0] = v[kFaceCorners[f][1]];
+    g[1] = v[kFaceCorners[f][0]];
+    g[2] = v[kFaceCorners[f][2]];
+    g[3] = kGhost;
+  }
+  glue_all(mesh, tets, 5);
+  return tets[0];
+}
+
+// The one-thread build after start_mesh: vertices 4.. in order, each walk from the last new
+// tet. duplicate_of (by input point, when given) gets the points that coincide with a vertex.
+void insert_in_order(Inserter& inserter, TetId start, std::size_t n,
+                     const std::vector<std::uint32_t>& order, report::Progress& progress,
+                     std::vector<VertexId>* duplicate_of) {
+  for (std::size_t k = 4; k < n; ++k) {
+    progress.step(k);
+    const InsertResult ins = inserter.insert(static_cast<VertexId>(k), start);
+    if (ins.duplicate_of >= 0) {
+      if (duplicate_of)
+        (*duplicate_of)[order[k]] =
+            static_cast<VertexId>(order[static_cast<std::size_t>(ins.duplicate_of)]);
+    } else {
+      start = ins.tet;
+    }
+  }
+}
+
 }  // namespace
+
+DelaunayBuilder::DelaunayBuilder() : mesh_(nullptr, 0), inserter_(mesh_) {}
+
+const TetMesh& DelaunayBuilder::build(const double* points, std::size_t n) {
+  if (n < 4) {
+    throw Error(ErrorKind::Input, "input points: only " + std::to_string(n) +
+                                      " point(s); a tetrahedralization needs at least 4");
+  }
+  order_ = brio_order(points, n, 64, 1, nullptr, 1);
+  pick_first_tet(points, order_);
+  sorted_.resize(3 * n);
+  for (std::size_t k = 0; k < n; ++k)
+    std::copy(points + 3 * static_cast<std::size_t>(order_[k]),
+              points + 3 * static_cast<std::size_t>(order_[k]) + 3, sorted_.begin() + 3 * k);
+  mesh_.reset(sorted_.data(), n);
+  mesh_.reserve(7 * n + 16);
+  inserter_.restart();
+  report::Progress idle;
+  insert_in_order(inserter_, start_mesh(mesh_), n, order_, idle, nullptr);
+  mesh_.relabel_vertices(points, n, order_);
+  return mesh_;
+}
 
 DelaunayResult build_delaunay(const double* points, std::size_t n, const BuildOptions& options) {
   if (n > static_cast<std::size_t>(std::numeric_limits<VertexId>::max())) {
@@ -159,37 +221,13 @@ DelaunayResult build_delaunay(const double* points, std::size_t n, const BuildOp
   TetMesh& mesh = r.mesh;
   mesh.reserve(7 * n + 16);  // a random DT has about 6.5 tets a point, plus the ghosts
 
-  VertexId v[4] = {0, 1, 2, 3};
-  if (positive_orient(mesh.point(v[0]), mesh.point(v[1]), mesh.point(v[2]), mesh.point(v[3])) < 0)
-    std::swap(v[0], v[1]);
-  TetId tets[5];
-  tets[0] = mesh.new_tet();
-  std::copy(v, v + 4, mesh.vertices(tets[0]));
-  for (int f = 0; f < 4; ++f) {
-    // The ghost tet behind face f: the face reversed (so the ghost is on the far side) + ghost.
-    tets[f + 1] = mesh.new_tet();
-    VertexId* g = mesh.vertices(tets[f + 1]);
-    g[0] = v[kFaceCorners[f][1]];
-    g[1] = v[kFaceCorners[f][0]];
-    g[2] = v[kFaceCorners[f][2]];
-    g[3] = kGhost;
-  }
-  glue_all(mesh, tets, 5);
+  const TetId first = start_mesh(mesh);
 
   report::Progress idle;
   report::Progress& progress = options.progress ? *options.progress : idle;
   if (!parallel) {
     Inserter inserter(mesh);
-    TetId start = tets[0];
-    for (std::size_t k = 4; k < n; ++k) {
-      progress.step(k);
-      const InsertResult ins = inserter.insert(static_cast<VertexId>(k), start);
-      if (ins.duplicate_of >= 0) {
-        r.duplicate_of[order[k]] = static_cast<VertexId>(order[static_cast<std::size_t>(ins.duplicate_of)]);
-      } else {
-        start = ins.tet;
-      }
-    }
+    insert_in_order(inserter, first, n, order, progress, &r.duplicate_of);
     r.large_cavities = inserter.large_cavities();
     mesh.relabel_vertices(points, n, order);
     return r;
@@ -214,7 +252,7 @@ DelaunayResult build_delaunay(const double* points, std::size_t n, const BuildOp
     part[k] = static_cast<std::uint8_t>((key >= q2 ? 1 : 0) | (key >= q1 && key < q3 ? 2 : 0));
   }
   std::vector<std::uint64_t>().swap(keys);
-  TetId start = tets[0];
+  TetId start = first;
   // One stamp array for all phases, zeroed lazily by the system (calloc): pages no slot uses
   // cost nothing. Each phase uses its own range of stamp values (parallel_insert.cpp).
   const std::size_t chunks_per_part = (9 * n / 2) / TetMesh::kChunkSize + 2;

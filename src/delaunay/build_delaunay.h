@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "delaunay/insert.h"
 #include "delaunay/tet_mesh.h"
 #include "report/progress.h"
 
@@ -38,5 +39,26 @@ struct BuildOptions {
 // the count does not fit 32-bit vertex ids.
 DelaunayResult build_delaunay(const double* points, std::size_t num_points,
                               const BuildOptions& options = {});
+
+// Repeated one-thread builds of small point sets (the cavity fills of facet recovery): one
+// mesh and one inserter serve every build, so a build allocates nothing once their buffers
+// have grown (a new mesh maps a 32 MiB chunk). The tets and their slots are those of
+// build_delaunay on the same points below parallel_min; a point that coincides with an
+// earlier one is left out, as there.
+class DelaunayBuilder {
+ public:
+  DelaunayBuilder();
+  DelaunayBuilder(const DelaunayBuilder&) = delete;
+  DelaunayBuilder& operator=(const DelaunayBuilder&) = delete;
+  // `points` must outlive the mesh, which is valid until the next build. Throws what
+  // build_delaunay throws.
+  const TetMesh& build(const double* points, std::size_t num_points);
+
+ private:
+  std::vector<std::uint32_t> order_;
+  std::vector<double> sorted_;
+  TetMesh mesh_;
+  Inserter inserter_;
+};
 
 }  // namespace tetmesh::delaunay

@@ -26,6 +26,13 @@ Inserter::Inserter(TetMesh& mesh, const Ownership& own) : mesh_(mesh), own_(own)
   cursor_ = own.cursor;
 }
 
+void Inserter::restart() {
+  rng_ = kFirstRandom;
+  // Stamps of earlier builds are all below in_stamp_, so they never read as current.
+  if (!vertex_mark_.empty() && vertex_mark_.size() < mesh_.num_points() + 1)
+    vertex_mark_.resize(mesh_.num_points() + 1);
+}
+
 void Inserter::prepare_stamps() {
   if (own_.part) return;  // the shared array covers every slot the cursor can hand out
   if (stamp_size_ < mesh_.num_slots()) {

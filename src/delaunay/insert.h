@@ -53,6 +53,10 @@ class Inserter {
     own_.me = me;
   }
 
+  // After mesh.reset(): the walk's random sequence starts over, so the next build makes the
+  // same tets as a new inserter would, and the vertex marks cover the new point count.
+  void restart();
+
   // Inserts vertex v (a point of the mesh's point array), walking from the real tet `start`.
   InsertResult insert(VertexId v, TetId start);
 
@@ -95,7 +99,8 @@ class Inserter {
 
   TetMesh& mesh_;
   Ownership own_;  // own_.part == nullptr: the only inserter, no ownership checks
-  std::uint32_t rng_ = 2463534242u;
+  static constexpr std::uint32_t kFirstRandom = 2463534242u;
+  std::uint32_t rng_ = kFirstRandom;
   // stamp_[t] == in_stamp_: t is in the current cavity; == in_stamp_ + 1: tested, not in it.
   // Points into own_stamps_, or into the shared array in owned mode.
   std::uint32_t* stamp_ = nullptr;

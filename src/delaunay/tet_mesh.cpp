@@ -127,6 +127,15 @@ void TetMesh::relabel_vertices(const double* points, std::size_t num_points,
   num_points_ = num_points;
 }
 
+void TetMesh::reset(const double* points, std::size_t num_points) {
+  const std::size_t used = first_free_chunk();
+  std::fill(store_->fill, store_->fill + std::max<std::size_t>(used, 1), 0u);
+  store_->slots = 0;
+  free_.clear();
+  points_ = points;
+  num_points_ = num_points;
+}
+
 void TetMesh::reserve(std::size_t tets) {
   // The chunk table has a fixed size and chunks are allocated as tets are created: only the
   // huge-page hint depends on the expected size.

@@ -136,6 +136,10 @@ class TetMesh {
     num_points_ = num_points;
   }
 
+  // Forgets every tet and switches to another point array, keeping the chunks allocated: the
+  // next tets take slots 0, 1, ... as in a new mesh (repeated small builds, DelaunayBuilder).
+  void reset(const double* points, std::size_t num_points);
+
   // A slot for a new tet (reused from the free list when possible); its contents are stale.
   // Throws Error{Infeasible} when tet handles would overflow 32 bits.
   TetId new_tet();
