@@ -8,7 +8,9 @@ file(GLOB TETVERIFY_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.
 add_library(tetverify STATIC ${TETVERIFY_SOURCES})
 target_include_directories(tetverify
   PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
-  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src
+  # plc/facet_plane.h: the -T flatness rule, shared with the mesher (cgal_facet_region.cpp).
+  ${CMAKE_SOURCE_DIR}/src)
 target_link_libraries(tetverify PUBLIC tetmesh PRIVATE CGAL::CGAL)
 # The Python module links it into a shared object.
 set_target_properties(tetverify PROPERTIES POSITION_INDEPENDENT_CODE ON)

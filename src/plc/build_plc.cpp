@@ -58,12 +58,7 @@ Plc build_plc(const MeshData& in, const Options& options) {
       check_polygon_area(plc.points, facet.polygons.back(), ref);
     }
 
-    std::vector<int> vertices;  // the facet's vertices, first corner first (find_facet_plane)
-    for (const auto& polygon : facet.polygons)
-      vertices.insert(vertices.end(), polygon.begin(), polygon.end());
-    std::sort(vertices.begin() + 1, vertices.end());
-    vertices.erase(std::unique(vertices.begin() + 1, vertices.end()), vertices.end());
-    vertices.erase(std::remove(vertices.begin() + 1, vertices.end(), vertices[0]), vertices.end());
+    const std::vector<int> vertices = facet_vertices(facet.polygons);
     FacetPlane plane;
     if (!find_facet_plane(plc.points, vertices, plane))
       throw Error(ErrorKind::Input, named() + " spans no plane: its points are collinear");

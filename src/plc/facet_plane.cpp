@@ -1,5 +1,6 @@
 #include "plc/facet_plane.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "plc/projection.h"
@@ -18,6 +19,25 @@ double distance(const double* p, const double* q) {
 }
 
 }  // namespace
+
+std::vector<int> facet_vertices(const std::vector<std::vector<int>>& polygons) {
+  std::vector<int> vertices;
+  for (const auto& polygon : polygons) vertices.insert(vertices.end(), polygon.begin(), polygon.end());
+  if (vertices.empty()) return vertices;
+  std::sort(vertices.begin() + 1, vertices.end());
+  vertices.erase(std::unique(vertices.begin() + 1, vertices.end()), vertices.end());
+  vertices.erase(std::remove(vertices.begin() + 1, vertices.end(), vertices[0]), vertices.end());
+  return vertices;
+}
+
+double flatness_ratio(const double* a, const double* b, const double* c, const double* d) {
+  const double volume6 = predicates::orient3d(a, b, c, d);
+  if (volume6 == 0) return 0;
+  const double l = (distance(a, b) + distance(b, c) + distance(c, a) + distance(a, d) +
+                    distance(b, d) + distance(c, d)) /
+                   6;
+  return std::fabs(volume6) / 6 / (l * l * l);
+}
 
 bool find_facet_plane(const std::vector<double>& points, const std::vector<int>& vertices,
                       FacetPlane& plane) {
@@ -60,13 +80,9 @@ Flatness facet_flatness(const std::vector<double>& points, const std::vector<int
                         at(points, plane.plane[2])};
   for (int v : vertices) {
     const double* d = at(points, v);
-    double volume6 = predicates::orient3d(p[0], p[1], p[2], d);
-    if (volume6 == 0) continue;
+    if (predicates::orient3d(p[0], p[1], p[2], d) == 0) continue;
     flat.exact = false;
-    double l = (distance(p[0], p[1]) + distance(p[1], p[2]) + distance(p[2], p[0]) +
-                distance(p[0], d) + distance(p[1], d) + distance(p[2], d)) /
-               6;
-    double ratio = std::fabs(volume6) / 6 / (l * l * l);
+    const double ratio = flatness_ratio(p[0], p[1], p[2], d);
     if (flat.worst_vertex < 0 || ratio > flat.worst_ratio) {
       flat.worst_vertex = v;
       flat.worst_ratio = ratio;

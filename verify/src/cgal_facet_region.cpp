@@ -12,6 +12,7 @@
 
 #include "exact_geometry.h"
 #include "facet_region.h"
+#include "plc/facet_plane.h"
 
 namespace tetverify::exact {
 namespace {
@@ -51,23 +52,6 @@ void choose_large_triangle(const std::vector<double>& xyz, const std::vector<int
     double area = x * x + y * y + z * z;
     if (area > large && !collinear(at(a), at(b), at(i))) large = area, c = i;
   }
-}
-
-// v / l^3 of tetrahedron (a, b, c, d), v its volume and l its average edge length: TetGen's
-// coplanarity measure (manual 3.2.7), which tetmesh -T also uses. Rounded: it is compared with
-// a user's tolerance, never used for a verdict on the mesh.
-double flatness(const double* a, const double* b, const double* c, const double* d) {
-  auto length = [](const double* p, const double* q) {
-    return std::hypot(p[0] - q[0], p[1] - q[1], p[2] - q[2]);
-  };
-  double u[3], v[3], w[3];
-  for (int k = 0; k < 3; ++k) u[k] = b[k] - a[k], v[k] = c[k] - a[k], w[k] = d[k] - a[k];
-  const double volume = std::fabs(u[0] * (v[1] * w[2] - v[2] * w[1]) -
-                                  u[1] * (v[0] * w[2] - v[2] * w[0]) +
-                                  u[2] * (v[0] * w[1] - v[1] * w[0])) / 6;
-  const double l = (length(a, b) + length(b, c) + length(c, a) + length(a, d) + length(b, d) +
-                    length(c, d)) / 6;
-  return volume / (l * l * l);
 }
 
 }  // namespace
@@ -121,10 +105,20 @@ FacetRegion::FacetRegion(const std::vector<double>& xyz,
     m.plane[3 + k] = at(b)[k];
     m.plane[6 + k] = at(c)[k];
   }
+  // The -T rule is tetmesh's own (plc/facet_plane.h: its triangle of points, its v / l^3 of
+  // each point with it, the same function build_plc calls), so a facet tetmesh -T accepts is
+  // accepted here with the same T. A rounded measure compared with the user's number: it
+  // decides which input facets count as planar, never anything about the mesh.
+  bool flat_enough = false;
+  if (planar_ratio > 0) {
+    const std::vector<int> vertices = tetmesh::plc::facet_vertices(polygons);
+    tetmesh::plc::FacetPlane rule_plane;
+    flat_enough = tetmesh::plc::find_facet_plane(xyz, vertices, rule_plane) &&
+                  tetmesh::plc::facet_flatness(xyz, vertices, rule_plane).worst_ratio <= planar_ratio;
+  }
   for (int i : ids) {
     double d = 0;
-    if (!near_plane(at(i), planar_tolerance, &d) &&
-        !(planar_ratio > 0 && flatness(at(a), at(b), at(c), at(i)) <= planar_ratio)) {
+    if (!near_plane(at(i), planar_tolerance, &d) && !flat_enough) {
       m.problem = "point " + std::to_string(i) + " is not on the plane of the others" +
                   (planar_tolerance > 0 ? " (within the tolerance)" : "");
       return;

@@ -29,9 +29,10 @@ class FacetRegion {
   // `planar_tolerance` > 0 (tetcheck --tolerance): the points need only lie within that
   // distance of the plane, which then goes through the facet's largest triangle of points
   // (first point, farthest point, largest area) rather than through its first three.
-  // `planar_ratio` > 0: a point farther off is still accepted when its tetrahedron with that
-  // triangle has v / l^3 <= planar_ratio (TetGen's -T rule, manual 3.2.7; tetmesh -T cuts such
-  // a facet into triangles of its points). max_off_plane() then says how far off it is.
+  // `planar_ratio` > 0: points farther off are still accepted when the facet passes tetmesh's
+  // -T rule with T = planar_ratio (plc::facet_flatness: v / l^3 <= T for each point with
+  // tetmesh's triangle of points; TetGen's rule, manual 3.2.7; tetmesh -T cuts such a facet
+  // into triangles of its points). max_off_plane() then says how far off they are.
   // `inside` (optional): the region's triangles are those it accepts (no hole points then).
   FacetRegion(const std::vector<double>& xyz, const std::vector<std::vector<int>>& polygons,
               const std::vector<double>& holes, double planar_tolerance = 0,
