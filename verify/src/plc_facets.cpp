@@ -322,14 +322,22 @@ PlcFacets build_plc_facets(Context& ctx) {
   out.inexact.assign(nf, 0);
   // Whether vertex x is on facet f's plane: exactly, or within the bound when it may be off:
   // a Steiner point, or with a tolerance any corner of a boundary face. Interior faces keep
-  // their input corners exact: the flat slivers a mesher leaves between nearly coplanar
-  // boundary facets have interior faces within any tolerance of both. Except on a bent facet
-  // (PlcFacets::bent): the tets in the folds of the surface cut through its points have
-  // interior faces over the facet too, which count as on it unless a flat tet covers them.
+  // their input corners exact, and their Steiner corners within the rounding bound (ulps)
+  // even with a tolerance: the slivers a mesher leaves between nearly coplanar boundary
+  // facets have interior faces within any tolerance of both (ballA.off -p by tetgen: a
+  // Steiner point on the segment of a neighbour 0.93 degrees off, 0.00239 from the facet,
+  // made a sliver's two upper faces count as on the facet, covering more than its area).
+  // Except on a bent facet (PlcFacets::bent): the tets in the folds of the surface cut through
+  // its points have interior faces over the facet too, which count as on it unless a flat tet
+  // covers them.
   bool boundary_face = false;
   auto on_plane = [&](int f, int x, double* d) {
-    const bool loose = out.steiner[x] || (out.tolerant && boundary_face) || out.bent(f);
-    return out.regions[f].near_plane(ctx.point(x), loose ? out.bound_of(f) : 0, d);
+    double allowed = 0;
+    if (out.bent(f) || (out.tolerant && boundary_face))
+      allowed = out.bound_of(f);
+    else if (out.steiner[x])
+      allowed = boundary_face ? out.bound_of(f) : out.rounding_bound;
+    return out.regions[f].near_plane(ctx.point(x), allowed, d);
   };
   std::vector<int> candidates;
   for (std::size_t tf = 0; tf < topo.partner.size(); ++tf) {
@@ -379,8 +387,10 @@ PlcFacets build_plc_facets(Context& ctx) {
     if (upper >= 0) {
       const int apex = ctx.tet(static_cast<std::size_t>(upper / 4))[upper % 4];
       double d = 0;
-      const bool loose = out.steiner[apex] || out.bent(chosen);
-      if (holder.near_plane(ctx.point(apex), loose ? out.bound_of(chosen) : 0, &d)) {
+      // The apex within the same bound as an interior face's corners (on_plane above).
+      const double allowed =
+          out.bent(chosen) ? out.bound_of(chosen) : (out.steiner[apex] ? out.rounding_bound : 0);
+      if (holder.near_plane(ctx.point(apex), allowed, &d)) {
         ++out.faces_over_flat_tets;
         out.flat_on_facet[static_cast<std::size_t>(upper / 4)] = 1;
         continue;

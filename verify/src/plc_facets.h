@@ -23,6 +23,7 @@ struct PlcFacets {
   double scale = 0;         // largest |coordinate| of the input points' bounding box
   double scale_ulp = 0;     // one ulp of scale: offsets are reported in these units
   double bound = 0;         // steiner_ulps ulps of scale, or tolerance * box diagonal
+  double rounding_bound = 0;  // steiner_ulps ulps of scale, with a tolerance or without
   bool tolerant = false;    // VerifyRequest::tolerance > 0
   // Per facet (with a tolerance): how far a point of a face on it may be off its plane. The
   // bound, or for a facet accepted by the v / l^3 rule whose points lie farther off, that

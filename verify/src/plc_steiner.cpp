@@ -52,6 +52,7 @@ void set_steiner_bound(Context& ctx, PlcFacets& plc) {
   const VerifyRequest& req = ctx.request();
   plc.scale_ulp = ulp(plc.scale);
   plc.bound = std::max(0.0, req.steiner_ulps) * plc.scale_ulp;
+  plc.rounding_bound = plc.bound;
   plc.tolerant = req.tolerance > 0;
   if (plc.tolerant && !xyz.empty())
     plc.bound = std::max(plc.bound,
