@@ -89,9 +89,16 @@ plc::Graph2d Recovery::facet_graph(int facet, const std::vector<VertexId>& verts
 
 void Recovery::triangulate_facet(int facet) {
   const std::size_t f = static_cast<std::size_t>(facet);
-  std::vector<VertexId> verts = facet_points_[f];
-  for (int s : facet_segments_[f])
-    for (VertexId v : chains_[static_cast<std::size_t>(s)]) verts.push_back(v);
+  // Sized once: most facets are triangles, and growing by push_back reallocated three times.
+  std::size_t count = facet_points_[f].size();
+  for (int s : facet_segments_[f]) count += chains_[static_cast<std::size_t>(s)].size();
+  std::vector<VertexId> verts;
+  verts.reserve(count);
+  verts.insert(verts.end(), facet_points_[f].begin(), facet_points_[f].end());
+  for (int s : facet_segments_[f]) {
+    const std::vector<VertexId>& chain = chains_[static_cast<std::size_t>(s)];
+    verts.insert(verts.end(), chain.begin(), chain.end());
+  }
   std::sort(verts.begin(), verts.end());
   verts.erase(std::unique(verts.begin(), verts.end()), verts.end());
 
