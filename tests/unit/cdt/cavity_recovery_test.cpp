@@ -3,10 +3,14 @@
 #include <gtest/gtest.h>
 
 #include <array>
+#include <algorithm>
 #include <cmath>
+#include <unordered_set>
 
 #include "cdt/carve_domain.h"
 #include "cdt/cavity_fill.h"
+#include "cdt/cavity_region.h"
+#include "cdt/cavity_tets.h"
 #include "cdt/cdt_check.h"
 #include "cdt/cdt_mesh.h"
 #include "cdt/recovery.h"
@@ -127,6 +131,95 @@ TEST(CavityFill, ReportsAMissingFaceAndChoosesTheRegionsTriangulation) {
   // The base quad's area (shoelace) times height 1 over 3.
   const double area = 0.5 * ((0 * 0 - 2 * 0) + (2 * 2.1 - 2.2 * 0) + (2.2 * 2 - 0 * 2.1) + (0 * 0 - 0 * 2));
   EXPECT_NEAR(volume, area / 3, 1e-14);
+}
+
+// The steps of cavity_recovery.cpp on a hand-made cavity: a convex quad in z = 0 (the region,
+// cut along 0-2), a short edge 4-5 through it (so the quad is no union of mesh faces), points
+// around. Enlargement and the give-ups are reached by no corpus file and no generated PLC
+// tried (1,199 of random_plc_fixtures' families), so they are tested here, step by step.
+TEST(CavitySteps, CollectSplitAndEnlarge) {
+  const std::vector<double> pts = {0,   0,   0,    1,  0,   0,   1.2, 1.1, 0,   0,   1, 0,
+                                   0.5, 0.5, 0.1,  0.5, 0.5, -0.1, 0.5, 0.5, 2.5, 3, 0.5, 0.8,
+                                   -2,  0.5, -0.7, 0.5, 3,   0.4,  0.6, -2,  -0.3};
+  CdtMesh mesh(pts);
+  ASSERT_TRUE(mesh.find_edge(4, 5));
+  plc::PlcFacet facet;
+  facet.drop_axis = 2;
+  const double* plane[3] = {mesh.point(0), mesh.point(1), mesh.point(2)};
+  std::unordered_set<std::uint64_t> outline;
+  for (int k = 0; k < 4; ++k) outline.insert(edge_key(k, (k + 1) % 4));
+  const std::vector<std::pair<int, Triple>> missing = {{7, {0, 1, 2}}, {9, {0, 2, 3}}};
+  const std::optional<MissingRegion> region =
+      MissingRegion::collect(mesh, facet, plane, 9, missing, outline);
+  ASSERT_TRUE(region);
+  EXPECT_EQ(region->ids(), (std::vector<int>{9, 7}));  // joined across 0-2, not a subsegment
+  EXPECT_EQ(region->vertices(), (std::vector<VertexId>{0, 1, 2, 3}));
+  EXPECT_EQ(region->side(4), 1);
+  EXPECT_EQ(region->side(5), -1);
+  EXPECT_EQ(region->side(0), 0);
+  EXPECT_TRUE(region->triangulated_by(region->up()));
+  EXPECT_TRUE(region->triangulated_by({region->upward({1, 3, 0}), region->upward({1, 2, 3})}));
+  EXPECT_FALSE(region->triangulated_by({region->up()[0]}));  // half of it
+  EXPECT_TRUE(region->covers({1, 3, 2}));
+  EXPECT_FALSE(region->covers({0, 1, 4}));
+
+  std::optional<Cavity> cavity = collect_cavity(mesh, *region, 1000);
+  ASSERT_TRUE(cavity);
+  for (TetId t : mesh.star_of_edge(4, 5)) EXPECT_TRUE(cavity->contains(t));  // 4-5 crosses R
+  for (TetId t : cavity->tets) EXPECT_FALSE(mesh.tets().is_ghost(t));
+  EXPECT_FALSE(collect_cavity(mesh, *region, cavity->tets.size() - 1));  // over the limit
+
+  const std::optional<CavityParts> parts = split_cavity(mesh, *cavity, *region);
+  ASSERT_TRUE(parts);
+  for (int part = 0; part < 2; ++part) {
+    const int sign = part == 0 ? 1 : -1;
+    const std::vector<VertexId>& v = parts->vertices[part];
+    for (VertexId r : region->vertices()) EXPECT_TRUE(std::binary_search(v.begin(), v.end(), r));
+    EXPECT_TRUE(std::binary_search(v.begin(), v.end(), part == 0 ? 4 : 5));
+    ASSERT_EQ(parts->boundary[part].size(), parts->behind[part].size());
+    for (std::size_t i = 0; i < parts->boundary[part].size(); ++i) {
+      int off = 0;
+      for (VertexId w : parts->boundary[part][i]) {
+        EXPECT_NE(region->side(w), -sign);
+        off += region->side(w) != 0;
+      }
+      EXPECT_GT(off, 0);
+      EXPECT_TRUE(cavity->contains(delaunay::tet_of(parts->behind[part][i])));
+      EXPECT_FALSE(cavity->contains(delaunay::tet_of(mesh.tets().neighbor(parts->behind[part][i]))));
+    }
+  }
+
+  // A fill that lacks nothing enlarges nothing: the recovery gives up instead.
+  CavityFill fill[2];
+  EXPECT_FALSE(enlarge_cavity(mesh, *parts, fill, *region, *cavity));
+  // A lacking face whose tet behind lies above the plane: that tet joins the cavity.
+  int grow = -1;
+  for (std::size_t i = 0; i < parts->behind[0].size() && grow < 0; ++i) {
+    const TetId n = delaunay::tet_of(mesh.tets().neighbor(parts->behind[0][i]));
+    if (mesh.tets().is_ghost(n)) continue;
+    bool above = true;
+    for (int k = 0; k < 4; ++k) above = above && region->side(mesh.tets().vertices(n)[k]) >= 0;
+    if (above) grow = static_cast<int>(i);
+  }
+  ASSERT_GE(grow, 0);
+  const FaceHandle face = parts->behind[0][static_cast<std::size_t>(grow)];
+  const TetId behind = delaunay::tet_of(mesh.tets().neighbor(face));
+  fill[0].missing = {grow};
+  Cavity marked = *cavity;
+  ASSERT_TRUE(enlarge_cavity(mesh, *parts, fill, *region, *cavity));
+  EXPECT_TRUE(cavity->contains(behind));
+  EXPECT_EQ(cavity->tets.back(), behind);
+  // The same face marked (a subface there would be lost): refused.
+  mesh.set_face_mark(face, 0);
+  EXPECT_FALSE(enlarge_cavity(mesh, *parts, fill, *region, marked));
+  mesh.set_face_mark(face, kNoSubface);
+  // Asked to grow the part below through that face: its tet is above, refused.
+  CavityFill wrong[2];
+  std::vector<FaceHandle> swapped = parts->behind[0];
+  CavityParts flipped = *parts;
+  flipped.behind[1] = swapped;
+  wrong[1].missing = {grow};
+  EXPECT_FALSE(enlarge_cavity(mesh, flipped, wrong, *region, marked));
 }
 
 TEST(CavityRecovery, TwistedPrismNeedsTensOfSteinerPointsNotHundreds) {
