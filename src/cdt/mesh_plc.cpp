@@ -209,14 +209,16 @@ MeshData mesh_plc(const Options& options, const MeshData& in, const LogSink& log
     if (suppressed.from_segments + suppressed.from_facets > 0) {
       // Flips change the stars of the interior points: try them again after each round, and
       // flip once more after the last removal.
+      // Only the domain: the far box around it goes when the mesh is carved.
       for (int round = 0; round < 5; ++round) {
-        const FlipStats f = restore_delaunay(mesh, recovery.segment_chains(), true);
+        const std::vector<char> kept = domain_tets(mesh, plc, recovery);
+        const FlipStats f = restore_delaunay(mesh, recovery.segment_chains(), true, nullptr, &kept);
         suppress_flips.flips23 += f.flips23;
         suppress_flips.flips32 += f.flips32;
         suppress_flips.flips44 += f.flips44;
         if (round == 4) break;
         const std::size_t gone =
-            remove_added_interior_points(mesh, plc, recovery, suppressed.first_added, &retries);
+            remove_added_interior_points(mesh, plc, recovery, suppressed.first_added, &retries, true);
         suppressed.volume_removed += gone;
         if (gone == 0) break;
       }

@@ -23,14 +23,15 @@ class Flipper {
         subsegments_.insert(edge_key(chain[i], chain[i + 1]));
   }
 
-  FlipStats run(const std::vector<TetId>* only) {
+  FlipStats run(const std::vector<TetId>* only, const std::vector<char>* kept) {
     const delaunay::TetMesh& m = mesh_.tets();
+    auto wanted = [&](std::size_t t) { return !kept || (t < kept->size() && (*kept)[t]); };
     if (only) {
       for (TetId t : *only)
-        if (!m.is_dead(t)) push_faces(t);
+        if (!m.is_dead(t) && wanted(static_cast<std::size_t>(t))) push_faces(t);
     } else {
       for (std::size_t t = 0; t < m.num_slots(); ++t)
-        if (!m.is_dead(static_cast<TetId>(t))) push_faces(static_cast<TetId>(t));
+        if (!m.is_dead(static_cast<TetId>(t)) && wanted(t)) push_faces(static_cast<TetId>(t));
     }
     const std::size_t budget = 100 * m.num_slots() + 1000;
     std::size_t flips = 0;
@@ -188,8 +189,9 @@ class Flipper {
 }  // namespace
 
 FlipStats restore_delaunay(CdtMesh& mesh, const std::vector<std::vector<VertexId>>& chains,
-                           bool flips44, const std::vector<TetId>* only) {
-  return Flipper(mesh, chains, flips44).run(only);
+                           bool flips44, const std::vector<TetId>* only,
+                           const std::vector<char>* kept) {
+  return Flipper(mesh, chains, flips44).run(only, kept);
 }
 
 }  // namespace tetmesh::cdt

@@ -28,7 +28,12 @@ struct FlipStats {
 // Delaunay (every other face must be). The flips then start from their faces alone, in the
 // order the sweep over all tets would meet them, so the result is the same, without an
 // insphere test for every face of the mesh.
+// kept (when given): a flag per tet slot; only the faces of flagged tets are examined (and of
+// the tets their flips make). A flip never crosses a marked face, so it stays in the part of
+// the mesh it starts in: after -Y the domain alone is flipped, not the far box around it,
+// which carving throws away.
 FlipStats restore_delaunay(CdtMesh& mesh, const std::vector<std::vector<VertexId>>& segment_chains,
-                           bool flips44 = false, const std::vector<TetId>* only = nullptr);
+                           bool flips44 = false, const std::vector<TetId>* only = nullptr,
+                           const std::vector<char>* kept = nullptr);
 
 }  // namespace tetmesh::cdt

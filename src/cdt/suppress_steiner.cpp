@@ -35,8 +35,16 @@ std::vector<char> facets_bounding_domain(const CdtMesh& mesh, const Recovery& re
 
 }  // namespace
 
+std::vector<char> domain_tets(const CdtMesh& mesh, const plc::Plc& plc, const Recovery& recovery) {
+  const Domain domain = carve_domain(mesh, plc, recovery.subfaces(), 0);
+  std::vector<char> kept(domain.region.size(), 0);
+  for (std::size_t t = 0; t < kept.size(); ++t) kept[t] = domain.region[t] >= 0;
+  return kept;
+}
+
 std::size_t remove_added_interior_points(CdtMesh& mesh, const plc::Plc& plc, Recovery& recovery,
-                                         std::size_t first, InteriorRetries* retries) {
+                                         std::size_t first, InteriorRetries* retries,
+                                         bool domain_only) {
   InteriorRetries local;
   if (!retries) retries = &local;
   auto star_of = [&](VertexId v) {
@@ -48,10 +56,18 @@ std::size_t remove_added_interior_points(CdtMesh& mesh, const plc::Plc& plc, Rec
     });
     return star;
   };
+  std::vector<char> kept;
+  if (domain_only && first < mesh.num_points()) kept = domain_tets(mesh, plc, recovery);
+  // An interior point's star has no marked face through it, so it lies in one part of the mesh;
+  // removals in other parts do not move it from its part.
+  auto in_domain = [&](VertexId v) {
+    const TetId t = mesh.tet_of_vertex(v);
+    return t >= 0 && static_cast<std::size_t>(t) < kept.size() && kept[static_cast<std::size_t>(t)];
+  };
   std::vector<VertexId> inner;
   for (std::size_t v = first; v < mesh.num_points(); ++v)
     if (mesh.kind(static_cast<VertexId>(v)) == PointKind::InVolume &&
-        mesh.owner(static_cast<VertexId>(v)) < 0)
+        mesh.owner(static_cast<VertexId>(v)) < 0 && (!domain_only || in_domain(static_cast<VertexId>(v))))
       inner.push_back(static_cast<VertexId>(v));
   // In passes: a removal changes its neighbours' stars.
   std::size_t removed = 0;
@@ -143,7 +159,8 @@ SuppressStats suppress_boundary_steiner(CdtMesh& mesh, const plc::Plc& plc, Reco
     todo = failed;
   }
   if (todo.empty()) {
-    stats.volume_removed += remove_added_interior_points(mesh, plc, recovery, stats.first_added, retries);
+    stats.volume_removed +=
+        remove_added_interior_points(mesh, plc, recovery, stats.first_added, retries, true);
     return stats;
   }
   const double* p = mesh.point(culprit);

@@ -41,10 +41,16 @@ SuppressStats suppress_boundary_steiner(CdtMesh& mesh, const plc::Plc& plc, Reco
 
 // Takes out the interior Steiner points from vertex id `first` on that -Y added, wherever one
 // corner of a point's star sees the whole star after peeling up to kInteriorEars ears
-// (remove_interior_vertex); returns how many.
+// (remove_interior_vertex); returns how many. domain_only: only those inside the domain (the
+// others go with the far box when the mesh is carved).
 // suppress_boundary_steiner() ends with it; run it again after flips, which change the stars.
 std::size_t remove_added_interior_points(CdtMesh& mesh, const plc::Plc& plc, Recovery& recovery,
-                                         std::size_t first, InteriorRetries* retries = nullptr);
+                                         std::size_t first, InteriorRetries* retries = nullptr,
+                                         bool domain_only = false);
+
+// A flag per tet slot: the tet is in the domain (carve_domain without attributes), for
+// restore_delaunay's `kept` after the removals.
+std::vector<char> domain_tets(const CdtMesh& mesh, const plc::Plc& plc, const Recovery& recovery);
 
 // Ears per interior point's star: more than a boundary point's default (kDefaultEars), which is
 // tried for each of its sectors and each triangulation of its fans; an interior point has one
