@@ -11,6 +11,7 @@
 #pragma once
 
 #include <array>
+#include <memory>
 #include <vector>
 
 #include "cdt/cdt_mesh.h"
@@ -33,6 +34,28 @@ bool fill_by_corner_cone(const CdtMesh& mesh, const std::vector<FillTri>& faces,
 // replaces its two faces in `faces` by the tet's other two (a face that meets its reverse
 // cancels). False when no ear is valid.
 bool peel_ear(const CdtMesh& mesh, std::vector<FillTri>& faces, std::vector<FillTet>& out);
+
+// peel_ear() again and again on one polyhedron, with the same ears in the same order: its
+// faces, edges, corners and candidate ears are updated after each peel instead of rebuilt, and
+// an ear found invalid is not tested again while what made it invalid (a corner inside its tet,
+// an edge or face in its way) is still there.
+class EarPeeler {
+ public:
+  EarPeeler(const CdtMesh& mesh, const std::vector<FillTri>& faces);
+  ~EarPeeler();
+  EarPeeler(const EarPeeler&) = delete;
+  EarPeeler& operator=(const EarPeeler&) = delete;
+  bool peel(std::vector<FillTet>& out);
+  // fill_by_corner_cone() on what is left (the same cone); a corner that a face left does not
+  // see is not tested again until that face is peeled.
+  bool cone(std::vector<FillTet>& out);
+  bool empty() const;
+  std::vector<FillTri> faces() const;  // what is left, in peel_ear()'s order
+
+ private:
+  struct State;
+  std::unique_ptr<State> state_;
+};
 
 // Corner cones, peeling ears while none fits (at most `max_ears`); appends the tets and
 // returns true when the whole polyhedron is filled.

@@ -429,18 +429,22 @@ class Remover {
     // A cone from one of its own corners (the best shaped), else after peeling ears (flat
     // pockets left by nearby interior points): no new point either way.
     if (fill_by_corner_cone(mesh_, faces, fresh)) return true;
-    std::vector<std::vector<Tri>> rests{faces};  // what is left after 0, 1, 2... ears
+    // What is left after 0, 1, 2... ears, kept for the new point below when one may come.
+    const bool keep_rests = !interior_ && allow_new;
+    std::vector<std::vector<Tri>> rests{faces};
     std::vector<std::vector<Tet>> peeled{{}};
+    EarPeeler peeler(mesh_, faces);
+    std::vector<Tet> tets_so_far;
     for (int ears = 1; ears <= max_ears_; ++ears) {
-      std::vector<Tri> rest = rests.back();
-      std::vector<Tet> tets_so_far = peeled.back();
-      if (!peel_ear(mesh_, rest, tets_so_far)) break;
-      if (rest.empty() || fill_by_corner_cone(mesh_, rest, tets_so_far)) {
+      if (!peeler.peel(tets_so_far)) break;
+      if (peeler.empty() || peeler.cone(tets_so_far)) {
         fresh.insert(fresh.end(), tets_so_far.begin(), tets_so_far.end());
         return true;
       }
-      rests.push_back(std::move(rest));
-      peeled.push_back(std::move(tets_so_far));
+      if (keep_rests) {
+        rests.push_back(peeler.faces());
+        peeled.push_back(tets_so_far);
+      }
     }
     if (interior_) {
       why = "no corner of its star sees the whole star";
