@@ -286,8 +286,7 @@ bool Recovery::recover_facets() {
         for (std::size_t i = 0; i + 1 < chain.size();) {
           if (subsegment_present(s, i)) {
             ++i;
-          } else {
-            split_subsegment(s, i);
+          } else if (recover_subsegment(s, i)) {
             split = true;
           }
         }
@@ -328,6 +327,7 @@ std::vector<TetId> Recovery::tets_near_fills() const {
 }
 
 void Recovery::run() {
+  count_missing_segments();
   progress_.begin("segments", chains_.size());
   recover_segments(true);
   // Cavity mode: every segment a chain of Delaunay edges first (a split can remove a
@@ -353,6 +353,7 @@ void Recovery::run() {
       throw Error(ErrorKind::Internal, "CDT: a subface went missing after recovery");
   }
   stats_.shrunk_cavities = mesh_.insertions_shrunk();
+  count_steiner_on_missing();
 
   // Without a shrunk cavity every insertion was exact Bowyer-Watson: the mesh is Delaunay. A
   // constrained insertion, or a cavity fill, may leave faces to flip (the fills are the CDT in

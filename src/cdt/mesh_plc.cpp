@@ -329,6 +329,14 @@ MeshData mesh_plc(const Options& options, const MeshData& in, const LogSink& log
             std::to_string(s.cavity_failures) + " gave up (a Steiner point instead); flips after: " +
             std::to_string(s.flips23 + s.flips32) + ", " + std::to_string(s.unflippable) +
             " faces not flippable");
+      if (s.segments_missing > 0)
+        log("  Segments missing from the Delaunay mesh: " + std::to_string(s.segments_missing) +
+            " (" + std::to_string(s.segments_cospherical) + " only by cospherical points; " +
+            "split points on those " + std::to_string(s.steiner_on_cospherical) +
+            ", on the others " + std::to_string(s.steiner_on_other_missing) +
+            "); subsegments recovered by flips: " + std::to_string(s.subsegments_flipped) +
+            " (" + std::to_string(s.segment_flips23) + " 2-3 flips, " +
+            std::to_string(s.segment_edge_removals) + " edge removals)");
       log("  Largest Steiner point offset from its segment or facet: " +
           offset_text(largest_steiner_offset(mesh, plc), plc));
       log("  Regions: " + std::to_string(domain.attribute.size()) +

@@ -64,6 +64,13 @@ struct RecoveryStats {
   // Missing regions whose subfaces were replaced by the mesh's own triangulation of them.
   std::size_t region_retriangulated = 0;
   std::size_t flips23 = 0, flips32 = 0, unflippable = 0;  // restore_delaunay.h
+  // Segments that are no edge of the Delaunay mesh of the vertices, those of them with an
+  // empty sphere through their ends (missing only by cospherical points; segment_flips.h),
+  // and the split points each group has at the end of recovery.
+  std::size_t segments_missing = 0, segments_cospherical = 0;
+  std::size_t steiner_on_cospherical = 0, steiner_on_other_missing = 0;
+  // Subsegments recovered by flips (segment_flips.h), and the flips.
+  std::size_t subsegments_flipped = 0, segment_flips23 = 0, segment_edge_removals = 0;
 };
 
 class Recovery {
@@ -75,6 +82,8 @@ class Recovery {
 
   // Cavity mode (the default; see the header comment): off gives the conforming method.
   void set_cavity_recovery(bool on) { cavity_ = on; }
+  // Flips before splits for a missing subsegment (the default; segment_flips.h).
+  void set_segment_flips(bool on) { segment_flips_ = on; }
 
   void run();
 
@@ -100,6 +109,11 @@ class Recovery {
   // True when it split anything; `report`: steps the "segments" phase.
   bool recover_segments(bool report = false);
   void split_subsegment(int segment, std::size_t index);
+  // A missing subsegment made an edge: by flips where the mesh can stay (constrained)
+  // Delaunay, else by a split. True when it split.
+  bool recover_subsegment(int segment, std::size_t index);
+  void count_missing_segments();       // RecoveryStats::segments_missing, _cospherical
+  void count_steiner_on_missing();     // RecoveryStats::steiner_on_cospherical, _other_missing
   // facet_recovery.cpp
   void triangulate_facet(int facet);
   // The facet's vertices (sorted) projected, its subsegments and its hole points, in 2D.
@@ -150,6 +164,10 @@ class Recovery {
   // cavity mode once the segments are recovered.
   bool protect_ = false;
   bool cavity_ = true;
+  bool segment_flips_ = true;
+  // Per PLC segment: 0 an edge of the first Delaunay mesh, 1 missing only by cospherical
+  // points, 2 missing.
+  std::vector<char> segment_missing_;
   // Constrained insertions and enlarged cavities: after any, the flips of restore_delaunay run.
   std::size_t not_cdt_steps_ = 0;
   std::vector<TetId> fill_tets_;  // every tet a cavity fill made (some replaced since)

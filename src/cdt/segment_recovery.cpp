@@ -4,6 +4,7 @@
 #include <string>
 
 #include "cdt/recovery.h"
+#include "cdt/segment_flips.h"
 #include "cdt/split_beside_vertex.h"
 #include "io/c_number.h"
 #include "tetmesh/error.h"
@@ -104,8 +105,15 @@ void Recovery::split_subsegment(int segment, std::size_t index) {
     charge_steiner_point();
     ++stats_.steiner_on_segments;
     if (protect_) ++not_cdt_steps_;
+    const bool keys_current = subsegment_keys_version_ == chains_version_;
     chain.insert(chain.begin() + static_cast<std::ptrdiff_t>(index) + 1, s);
     ++chains_version_;
+    if (keys_current) {  // kept up to date here: the flips ask for them after every split
+      subsegment_keys_.erase(edge_key(a, b));
+      subsegment_keys_.insert(edge_key(a, s));
+      subsegment_keys_.insert(edge_key(s, b));
+      subsegment_keys_version_ = chains_version_;
+    }
     auto& seen = chain_seen_[static_cast<std::size_t>(segment)];
     seen[index] = -1;
     seen.insert(seen.begin() + static_cast<std::ptrdiff_t>(index) + 1, -1);
@@ -155,11 +163,52 @@ bool Recovery::recover_segments(bool report) {
         ++i;
         continue;
       }
-      split_subsegment(static_cast<int>(s), i);
-      changed = true;
+      if (recover_subsegment(static_cast<int>(s), i)) changed = true;
     }
   }
   return changed;
+}
+
+bool Recovery::recover_subsegment(int segment, std::size_t index) {
+  // Flips enough for the cospherical clusters seen on the corpora (a handful each); the
+  // bound only stops a flip sequence that goes round in circles.
+  constexpr std::size_t kMaxFlips = 64;
+  const auto& chain = chains_[static_cast<std::size_t>(segment)];
+  const VertexId a = chain[index], b = chain[index + 1];
+  // Only where a sphere through a and b may be empty (segment_flips.h): elsewhere no flip
+  // that keeps the mesh Delaunay can give a-b, and the mesh is left exactly as it was.
+  if (segment_flips_ && (cospherical_around(mesh_, a, b) || cospherical_around(mesh_, b, a))) {
+    SegmentFlipStats flips;
+    const bool found = flip_in_segment(mesh_, a, b, subsegment_keys(), kMaxFlips, flips);
+    stats_.segment_flips23 += flips.flips23;
+    stats_.segment_edge_removals += flips.edge_removals;
+    if (found) {
+      ++stats_.subsegments_flipped;
+      return false;
+    }
+  }
+  split_subsegment(segment, index);
+  return true;
+}
+
+void Recovery::count_missing_segments() {
+  segment_missing_.assign(chains_.size(), 0);
+  for (std::size_t s = 0; s < chains_.size(); ++s) {
+    const VertexId a = chains_[s].front(), b = chains_[s].back();
+    if (mesh_.find_edge(a, b)) continue;
+    ++stats_.segments_missing;
+    const bool cospherical = cospherical_around(mesh_, a, b);
+    segment_missing_[s] = cospherical ? 1 : 2;
+    if (cospherical) ++stats_.segments_cospherical;
+  }
+}
+
+void Recovery::count_steiner_on_missing() {
+  for (std::size_t s = 0; s < chains_.size(); ++s) {
+    const std::size_t points = chains_[s].size() - 2;
+    if (segment_missing_[s] == 1) stats_.steiner_on_cospherical += points;
+    if (segment_missing_[s] == 2) stats_.steiner_on_other_missing += points;
+  }
 }
 
 }  // namespace tetmesh::cdt
