@@ -32,7 +32,11 @@
 namespace tetmesh::cdt {
 namespace {
 
-constexpr std::size_t kMaxCavityTets = 20000;
+// Bounds one attempt's work only. A give-up puts a facet Steiner point in, and the next attempt
+// meets the same cavity again, so a low bound costs far more than it saves: at 20000,
+// corpora/regressions/facet-crossed-by-20000-tets.poly.gz gave up 383 times (347 facet points,
+// 12.6 s) where one cavity of 20204 tets recovers the facet (0 facet points, 0.19 s).
+constexpr std::size_t kMaxCavityTets = std::size_t{1} << 22;
 constexpr int kMaxEnlargements = 64;
 
 // Step 4. `cones`: a part with an apex may be filled as a cone; only when the mesh has no face

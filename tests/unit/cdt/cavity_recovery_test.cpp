@@ -5,6 +5,7 @@
 #include <array>
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <unordered_set>
 
 #include "cdt/carve_domain.h"
@@ -231,6 +232,35 @@ TEST(CavityRecovery, TwistedPrismNeedsTensOfSteinerPointsNotHundreds) {
   EXPECT_LE(cavity.steiner, kBound);
   EXPECT_GT(cavity.stats.cavities, 0u);
   EXPECT_EQ(cavity.stats.steiner_on_facets, 0u);
+}
+
+// A cavity bigger than the old limit of 20000 tets (corpora/regressions/
+// facet-crossed-by-20000-tets.poly.gz): an internal square facet with 6000 loose points within
+// 1e-3 of it. One cavity must recover it; giving up put 347 facet points in, one by one.
+TEST(CavityRecovery, AFacetCrossedByMoreThan20000Tets) {
+  std::vector<double> pts = {-1, -1, -1, 1, -1, -1, 1, 1, -1, -1, 1, -1, -1, -1, 1, 1, -1, 1,
+                             1,  1,  1,  -1, 1, 1, -0.9, -0.9, 0, 0.9, -0.9, 0, 0.9, 0.9, 0,
+                             -0.9, 0.9, 0};
+  std::uint64_t state = 3;
+  auto next = [&](int lo, int hi) {  // SplitMix64, uniform in [lo, hi]
+    std::uint64_t z = (state += 0x9E3779B97F4A7C15ull);
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+    z ^= z >> 31;
+    return lo + static_cast<int>(z % static_cast<std::uint64_t>(hi - lo + 1));
+  };
+  for (int i = 0; i < 6000; ++i) {
+    pts.push_back(next(-8500, 8500) / 1e4);
+    pts.push_back(next(-8500, 8500) / 1e4);
+    pts.push_back((next(0, 1) ? 1 : -1) * next(100, 1000) / 1e6);
+  }
+  const plc::Plc box = test::make_plc(pts, {{0, 1, 2, 3}, {4, 5, 6, 7}, {0, 1, 5, 4}, {1, 2, 6, 5},
+                                            {2, 3, 7, 6}, {3, 0, 4, 7}, {8, 9, 10, 11}});
+  const Outcome o = test::recover_and_check(box);
+  EXPECT_NEAR(o.volume, 8.0, 1e-12);
+  EXPECT_EQ(o.stats.cavity_failures, 0u);
+  EXPECT_EQ(o.stats.steiner_on_facets, 0u);
+  EXPECT_GT(o.stats.cavity_tets, 20000u);
 }
 
 TEST(CavityRecovery, SchoenhardtPolyhedraAndBumpySpheres) {
