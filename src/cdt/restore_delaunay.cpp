@@ -98,9 +98,8 @@ class Flipper {
       ++stats_.stuck;
       return false;
     }
-    std::vector<TetId> ring;
-    for (TetId w : mesh_.star_of_edge(a, b)) ring.push_back(w);
-    if (ring.size() != 3) {
+    std::vector<TetId>& ring = ring_;
+    if (ring_around(t, a, b, 3, ring) != 3) {
       ++stats_.stuck;
       return false;
     }
@@ -179,8 +178,33 @@ class Flipper {
     return true;
   }
 
+  // The tets around edge a-b (t has it), walked across the faces through a-b: the set
+  // star_of_edge(a, b) gives, without searching a's whole star (hundreds of tets where -Y
+  // re-filled big stars: torus.STL). Stops once it holds more than `limit`.
+  std::size_t ring_around(TetId t, VertexId a, VertexId b, std::size_t limit,
+                          std::vector<TetId>& ring) const {
+    const delaunay::TetMesh& m = mesh_.tets();
+    ring.clear();
+    TetId cur = t;
+    int came = -1;  // the face of cur we entered by
+    do {
+      ring.push_back(cur);
+      if (ring.size() > limit) break;
+      const VertexId* c = m.vertices(cur);
+      int through[2] = {-1, -1}, n = 0;  // cur's two faces through a-b
+      for (int k = 0; k < 4 && n < 2; ++k)
+        if (c[k] != a && c[k] != b) through[n++] = k;
+      if (n != 2) break;  // not a tet of the edge: leave it to the caller's checks
+      const FaceHandle across = m.neighbor(face_handle(cur, came == through[0] ? through[1] : through[0]));
+      came = face_of(across);
+      cur = tet_of(across);
+    } while (cur != t);
+    return ring.size();
+  }
+
   CdtMesh& mesh_;
   const bool flips44_;
+  std::vector<TetId> ring_;
   std::unordered_set<std::uint64_t> subsegments_;
   std::vector<FaceHandle> stack_;
   FlipStats stats_;
