@@ -14,20 +14,10 @@ namespace {
 
 using namespace verify_test;
 
-struct Outcome {
-  int status;
-  std::string out;
-};
+using Outcome = CommandOutcome;
 
 Outcome tetcheck(const std::string& args) {
-  std::string cmd = std::string(TETMESH_BINARY_DIR) + "/bin/tetcheck " + args + " 2>&1";
-  FILE* pipe = popen(cmd.c_str(), "r");
-  if (!pipe) throw std::runtime_error("popen failed");
-  std::string out;
-  char buf[4096];
-  for (std::size_t n; (n = fread(buf, 1, sizeof buf, pipe)) > 0;) out.append(buf, n);
-  int status = pclose(pipe);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+  return run_command(std::string(TETMESH_BINARY_DIR) + "/bin/tetcheck " + args);
 }
 
 std::string slurp(const std::string& path) {

@@ -23,20 +23,10 @@ namespace {
 
 using verify_test::temp_dir;
 
-struct Outcome {
-  int status;
-  std::string out;
-};
+using Outcome = verify_test::CommandOutcome;
+using verify_test::run_command;
 
-Outcome run(const std::string& cmd) {
-  FILE* pipe = popen((cmd + " 2>&1").c_str(), "r");
-  if (!pipe) throw std::runtime_error("popen failed");
-  std::string out;
-  char buf[4096];
-  for (std::size_t n; (n = fread(buf, 1, sizeof buf, pipe)) > 0;) out.append(buf, n);
-  int status = pclose(pipe);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
-}
+Outcome run(const std::string& cmd) { return run_command(cmd); }
 
 std::string tetcheck() { return std::string(TETMESH_BINARY_DIR) + "/bin/tetcheck"; }
 

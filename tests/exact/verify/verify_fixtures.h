@@ -10,13 +10,32 @@
 #include <fstream>
 #include <random>
 #include <string>
+#include <stdexcept>
 #include <vector>
+
+#include <sys/wait.h>
 
 #include "tetmesh/io.h"
 #include "tetmesh/mesh_data.h"
 #include "tetverify/verify_mesh.h"
 
 namespace verify_test {
+
+// A shell command's exit status (-1 when it did not exit normally) and its stdout and stderr.
+struct CommandOutcome {
+  int status;
+  std::string out;
+};
+
+inline CommandOutcome run_command(const std::string& cmd) {
+  FILE* pipe = popen((cmd + " 2>&1").c_str(), "r");
+  if (!pipe) throw std::runtime_error("popen failed");
+  std::string out;
+  char buf[4096];
+  for (std::size_t n; (n = fread(buf, 1, sizeof buf, pipe)) > 0;) out.append(buf, n);
+  const int status = pclose(pipe);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+}
 
 // The unit tet (0,0,0) (1,0,0) (0,1,0) (0,0,1) split at an interior point into 4 positive
 // tets: the only triangulation of these 5 points, hence their unique Delaunay one.
