@@ -2,7 +2,9 @@
 # tetdiff on a PLC (-p): corpora/manual/bar2.poly (two regions, attributes -10 and -20, an
 # internal facet) meshed with -pA agrees, with volumes compared exactly; a mesher whose output
 # lost a tet, or moved a tet to the other region (corrupting_mesher.sh drop / attr), is blamed
-# by name, and the volume or region-volume difference is listed.
+# by name, and the volume or region-volume difference is listed. A Medit .mesh input with a
+# Tetrahedra section: tetgen 1.5 carries its refs through -p as a column of zeros, which is no
+# region attribute without -A, so -p agrees (region volumes not compared) and -pA compares them.
 #   usage: bash plc_test.sh TETDIFF TETMESH SOURCE_DIR
 set -u
 TETDIFF=$1
@@ -66,6 +68,20 @@ for side in tetgen tetmesh; do
   grep -qE "^ +tet 5 \[.*\]: attribute" "$WORK/out" || fail "attr $side: tet 5 not named"
   grep -q "^    differ on volume: " "$WORK/out" && fail "attr $side: total volume wrongly differs"
 done
+
+# The .mesh input: tetmesh's own -g output of the manual's cube (6 tets in its Tetrahedra).
+cp "$SRC/corpora/manual/cube.poly" "$WORK/cube.poly"
+(cd "$WORK" && "$TETMESH" -pgQ cube.poly) || fail "cube: tetmesh -pgQ failed"
+grep -q "^Tetrahedra" "$WORK/cube.1.mesh" || fail "cube: no Tetrahedra section in cube.1.mesh"
+"$TETDIFF" --verbose --tetmesh "$TETMESH" --switches -p "$WORK/cube.1.mesh" >"$WORK/out" 2>&1
+rc=$?
+[ "$rc" -eq 0 ] || fail "cube.1.mesh -p: expected exit code 0 (agree)"
+grep -q "not compared: .*region volumes: no -A" "$WORK/out" ||
+  fail "cube.1.mesh -p: region volumes compared without -A"
+"$TETDIFF" --verbose --tetmesh "$TETMESH" --switches -pA "$WORK/cube.1.mesh" >"$WORK/out" 2>&1
+rc=$?
+[ "$rc" -eq 0 ] || fail "cube.1.mesh -pA: expected exit code 0 (agree)"
+grep -q "\[region volumes 1/1" "$WORK/out" || fail "cube.1.mesh -pA: region volumes not compared"
 
 if [ "$failures" -ne 0 ]; then
   echo "$failures failure(s)" >&2

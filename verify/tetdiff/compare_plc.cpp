@@ -108,7 +108,7 @@ void compare_markers(const SideMesh& a, const PlcMeasures& ma, const SideMesh& b
 }  // namespace
 
 Comparison compare_plc_meshes(const SideMesh& a, const PlcMeasures& ma, const SideMesh& b,
-                              const PlcMeasures& mb, std::size_t max_items) {
+                              const PlcMeasures& mb, bool region_attributes, std::size_t max_items) {
   Comparison out;
   // Without Steiner points both meshes fill the same polyhedron with tets on the same exact
   // vertices, so their volumes are equal exactly; rounded Steiner points move it slightly.
@@ -125,7 +125,10 @@ Comparison compare_plc_meshes(const SideMesh& a, const PlcMeasures& ma, const Si
          1,
          {"volume " + num(va.volume) + " (" + a.name + ") vs " + num(vb.volume) + " (" + b.name +
           ")" + (exact ? ", compared exactly" : "")}});
-  compare_regions(a, ma, b, mb, exact, max_items, out);
+  if (region_attributes)
+    compare_regions(a, ma, b, mb, exact, max_items, out);
+  else
+    out.skipped.push_back("region volumes: no -A, so no tet attribute is a region's");
   if (ma.regions >= 0 && mb.regions >= 0) {
     out.compared.push_back("regions " + pair_text(ma.regions, mb.regions));
     if (ma.regions != mb.regions)

@@ -14,7 +14,10 @@ namespace tetdiff {
 // difference. Observed differences on the corpus are about 1e-15 (docs/cross-check.md).
 constexpr double kRelative = 1e-12;
 
+// `region_attributes`: the run has -A or -AA. Without it an attribute column is no region
+// attribute (tetgen 1.5 carries a Medit input's Tetrahedra refs through -p as a column of
+// zeros), so region volumes are not compared.
 Comparison compare_plc_meshes(const SideMesh& a, const PlcMeasures& ma, const SideMesh& b,
-                              const PlcMeasures& mb, std::size_t max_items);
+                              const PlcMeasures& mb, bool region_attributes, std::size_t max_items);
 
 }  // namespace tetdiff

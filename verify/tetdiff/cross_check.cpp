@@ -194,7 +194,7 @@ Row cross_check(const std::string& input, const std::string& switches, const Cro
         mr.holes_filled = vr.holes_filled;
         row.tetmesh.steiner_points = mo.steiner_points;
         row.tetgen.steiner_points = mr.steiner_points;
-        row.comparison = compare_plc_meshes(a, mo, b, mr, c.max_items);
+        row.comparison = compare_plc_meshes(a, mo, b, mr, options.region_attributes > 0, c.max_items);
       } else {
         row.comparison.skipped.push_back("PLC measures: a side's mesh has invalid indices");
       }
