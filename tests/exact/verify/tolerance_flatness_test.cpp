@@ -120,29 +120,13 @@ TEST(tetcheck_tolerance, mpi_off_meshed_with_T1e_6_passes_with_tolerance_1e_6) {
     }
   }
   if (steiner_there) last_side_input = -1;
-  std::ifstream in(dir + "/mpi.1.node");
-  std::ofstream out(dir + "/moved.1.node");
-  out.precision(17);
-  std::string line;
   bool moved = false;
-  std::getline(in, line);
-  out << line << "\n";
-  while (std::getline(in, line)) {
-    std::istringstream fields(line);
-    long id;
-    std::array<double, 3> p;
-    std::string rest;
-    if (!(fields >> id >> p[0] >> p[1] >> p[2])) {
-      out << line << "\n";
-      continue;
-    }
-    std::getline(fields, rest);
-    if (!moved && std::abs(p[0] + 10) < 0.05 && std::abs(p[1]) < 9 && std::abs(p[2]) < 9 &&
-        (!input.count(p) || id == last_side_input))
-      p[0] -= 1e-3, moved = true;
-    out << id << " " << p[0] << " " << p[1] << " " << p[2] << rest << "\n";
-  }
-  out.close();
+  verify_test::rewrite_node_file(dir + "/mpi.1.node", dir + "/moved.1.node",
+                                 [&](long id, std::array<double, 3>& p) {
+                                   if (!moved && std::abs(p[0] + 10) < 0.05 && std::abs(p[1]) < 9 &&
+                                       std::abs(p[2]) < 9 && (!input.count(p) || id == last_side_input))
+                                     p[0] -= 1e-3, moved = true;
+                                 });
   ASSERT_TRUE(moved);
   std::filesystem::copy_file(dir + "/mpi.1.ele", dir + "/moved.1.ele");
   Outcome bad = run(cd + bin("tetcheck") + " moved.1 --plc mpi.off --tolerance 1e-6");

@@ -69,32 +69,16 @@ TEST(tetcheck_tolerance, slivers_beside_a_facet_do_not_cover_it_twice) {
   double lo[3] = {1e300, 1e300, 1e300}, hi[3] = {-1e300, -1e300, -1e300};
   for (const auto& p : input)
     for (int k = 0; k < 3; ++k) lo[k] = std::min(lo[k], p[k]), hi[k] = std::max(hi[k], p[k]);
-  std::ifstream in(dir + "/ballA.1.node");
-  std::ofstream out(dir + "/moved.1.node");
-  out.precision(17);
-  std::string line;
-  std::getline(in, line);
-  out << line << "\n";
   int moved = 0;
-  while (std::getline(in, line)) {
-    std::istringstream fields(line);
-    long id;
-    std::array<double, 3> p;
-    std::string rest;
-    if (!(fields >> id >> p[0] >> p[1] >> p[2])) {
-      out << line << "\n";
-      continue;
-    }
-    std::getline(fields, rest);
-    if (!input.count(p)) {
-      double d[3], n = 0;
-      for (int k = 0; k < 3; ++k) d[k] = p[k] - (lo[k] + hi[k]) / 2, n += d[k] * d[k];
-      for (int k = 0; k < 3; ++k) p[k] += 0.05 * d[k] / std::sqrt(n);
-      ++moved;
-    }
-    out << id << " " << p[0] << " " << p[1] << " " << p[2] << rest << "\n";
-  }
-  out.close();
+  verify_test::rewrite_node_file(dir + "/ballA.1.node", dir + "/moved.1.node",
+                                 [&](long, std::array<double, 3>& p) {
+                                   if (input.count(p)) return;
+                                   double d[3], n = 0;
+                                   for (int k = 0; k < 3; ++k)
+                                     d[k] = p[k] - (lo[k] + hi[k]) / 2, n += d[k] * d[k];
+                                   for (int k = 0; k < 3; ++k) p[k] += 0.05 * d[k] / std::sqrt(n);
+                                   ++moved;
+                                 });
   ASSERT_GT(moved, 10);
   std::filesystem::copy_file(dir + "/ballA.1.ele", dir + "/moved.1.ele");
   Outcome bad = run(cd + tetcheck() + " moved.1 --plc ballA.off --tolerance 1e-4");

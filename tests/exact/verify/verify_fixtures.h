@@ -4,13 +4,15 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <random>
-#include <string>
+#include <sstream>
 #include <stdexcept>
+#include <string>
 #include <vector>
 
 #include <sys/wait.h>
@@ -35,6 +37,31 @@ inline CommandOutcome run_command(const std::string& cmd) {
   for (std::size_t n; (n = fread(buf, 1, sizeof buf, pipe)) > 0;) out.append(buf, n);
   const int status = pclose(pipe);
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+}
+
+// Copies a .node file from `from` to `to`, letting `move` change each point (by id) in place;
+// every other line is copied as it is. Doubles are written with 17 digits.
+template <typename Move>
+inline void rewrite_node_file(const std::string& from, const std::string& to, Move move) {
+  std::ifstream in(from);
+  std::ofstream out(to);
+  out.precision(17);
+  std::string line;
+  std::getline(in, line);
+  out << line << "\n";
+  while (std::getline(in, line)) {
+    std::istringstream fields(line);
+    long id;
+    std::array<double, 3> p;
+    std::string rest;
+    if (!(fields >> id >> p[0] >> p[1] >> p[2])) {
+      out << line << "\n";
+      continue;
+    }
+    std::getline(fields, rest);
+    move(id, p);
+    out << id << " " << p[0] << " " << p[1] << " " << p[2] << rest << "\n";
+  }
 }
 
 // The unit tet (0,0,0) (1,0,0) (0,1,0) (0,0,1) split at an interior point into 4 positive
