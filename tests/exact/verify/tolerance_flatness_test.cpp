@@ -88,19 +88,8 @@ TEST(tetcheck_tolerance, mpi_off_meshed_with_T1e_6_passes_with_tolerance_1e_6) {
   // x = -10 side moved outwards by 1e-3 (30 times more than any input point there is off)
   // fails conformity. A Steiner point when there is one; since the CDT recovery there is none
   // on that side, and an input point moved fails as well.
-  std::set<std::array<double, 3>> input;  // mpi.off's points
-  {
-    std::ifstream off(dir + "/mpi.off");
-    std::string magic;
-    std::size_t points = 0, faces = 0, edges = 0;
-    off >> magic >> points >> faces >> edges;
-    for (std::size_t i = 0; i < points; ++i) {
-      std::array<double, 3> p;
-      off >> p[0] >> p[1] >> p[2];
-      input.insert(p);
-    }
-    ASSERT_EQ(input.size(), 90u);
-  }
+  const std::set<std::array<double, 3>> input = verify_test::off_points(dir + "/mpi.off");
+  ASSERT_EQ(input.size(), 90u);
   // The last input point inside that side (the fallback when no Steiner point is there).
   long last_side_input = -1;
   bool steiner_there = false;

@@ -52,18 +52,7 @@ TEST(tetcheck_tolerance, slivers_beside_a_facet_do_not_cover_it_twice) {
   EXPECT_EQ(small.out.find("facets_not_covered=0"), std::string::npos) << small.out;
 
   // The input points, to tell the Steiner points apart.
-  std::set<std::array<double, 3>> input;
-  {
-    std::ifstream off(dir + "/ballA.off");
-    std::string magic;
-    std::size_t points = 0, faces = 0, edges = 0;
-    off >> magic >> points >> faces >> edges;
-    for (std::size_t i = 0; i < points; ++i) {
-      std::array<double, 3> p;
-      off >> p[0] >> p[1] >> p[2];
-      input.insert(p);
-    }
-  }
+  const std::set<std::array<double, 3>> input = verify_test::off_points(dir + "/ballA.off");
   // Every Steiner point moved 0.05 (about 2e-3 of the diagonal, 20 times the bound at 1e-4)
   // away from the centre of the input's box, i.e. off the sphere: conformity must fail.
   double lo[3] = {1e300, 1e300, 1e300}, hi[3] = {-1e300, -1e300, -1e300};

@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <fstream>
 #include <random>
+#include <set>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -37,6 +38,21 @@ inline CommandOutcome run_command(const std::string& cmd) {
   for (std::size_t n; (n = fread(buf, 1, sizeof buf, pipe)) > 0;) out.append(buf, n);
   const int status = pclose(pipe);
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+}
+
+// The points of an OFF file, as a set (to tell a mesh's input points from its Steiner points).
+inline std::set<std::array<double, 3>> off_points(const std::string& path) {
+  std::ifstream off(path);
+  std::string magic;
+  std::size_t points = 0, faces = 0, edges = 0;
+  off >> magic >> points >> faces >> edges;
+  std::set<std::array<double, 3>> out;
+  for (std::size_t i = 0; i < points; ++i) {
+    std::array<double, 3> p;
+    off >> p[0] >> p[1] >> p[2];
+    out.insert(p);
+  }
+  return out;
 }
 
 // Copies a .node file from `from` to `to`, letting `move` change each point (by id) in place;

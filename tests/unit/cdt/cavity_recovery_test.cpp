@@ -26,6 +26,7 @@ using Triple = std::array<VertexId, 3>;
 
 bool no_region(const Triple&) { return false; }
 
+using test::surface_volume;
 using test::tet_volume;
 
 // The 6-point twisted prism of corpora/regressions/twisted-prism-steiner-blowup.poly.gz: the
@@ -35,17 +36,6 @@ plc::Plc twisted_prism() {
                                    7, 5, 7,   1, 4.5, 7,   7.5, 1, 8.5};
   return test::make_plc(pts, {{0, 2, 1}, {3, 4, 5}, {0, 1, 4}, {0, 4, 3},
                               {1, 2, 5}, {1, 5, 4}, {2, 0, 3}, {2, 3, 5}});
-}
-
-double surface_volume(const plc::Plc& p) {
-  double v = 0;
-  const double o[3] = {0, 0, 0};
-  for (const auto& f : p.facets) {
-    const auto& poly = f.polygons[0];
-    for (std::size_t i = 1; i + 1 < poly.size(); ++i)
-      v += tet_volume(o, p.point(poly[0]), p.point(poly[i]), p.point(poly[i + 1]));
-  }
-  return std::fabs(v);
 }
 
 using Outcome = test::Recovered;

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstddef>
 
 #include "cdt/carve_domain.h"
@@ -25,6 +26,19 @@ inline double tet_volume(const double* a, const double* b, const double* c, cons
   }
   return (u[0] * (v[1] * w[2] - v[2] * w[1]) - u[1] * (v[0] * w[2] - v[2] * w[0]) +
           u[2] * (v[0] * w[1] - v[1] * w[0])) / 6;
+}
+
+// The volume a closed PLC of single-polygon facets encloses (each polygon fanned from its
+// first corner).
+inline double surface_volume(const plc::Plc& p) {
+  double v = 0;
+  const double o[3] = {0, 0, 0};
+  for (const auto& f : p.facets) {
+    const auto& poly = f.polygons[0];
+    for (std::size_t i = 1; i + 1 < poly.size(); ++i)
+      v += tet_volume(o, p.point(poly[0]), p.point(poly[i]), p.point(poly[i + 1]));
+  }
+  return std::fabs(v);
 }
 
 struct Recovered {

@@ -16,6 +16,7 @@ namespace tetmesh::cdt {
 namespace {
 
 using Meshed = test::Recovered;
+using test::surface_volume;
 using test::tet_volume;
 
 // Recovers, carves, and checks what any correct CDT must satisfy (recovery_checks.h).
@@ -92,17 +93,6 @@ TEST(Recovery, OpenSurfaceIsRefused) {
 
 namespace tetmesh::cdt {
 namespace {
-
-double surface_volume(const plc::Plc& p) {
-  double v = 0;
-  const double o[3] = {0, 0, 0};
-  for (const auto& f : p.facets) {
-    const auto& poly = f.polygons[0];
-    for (std::size_t i = 1; i + 1 < poly.size(); ++i)
-      v += tet_volume(o, p.point(poly[0]), p.point(poly[i]), p.point(poly[i + 1]));
-  }
-  return std::fabs(v);
-}
 
 TEST(Recovery, BumpySpheresNonConvexSurfaces) {
   for (unsigned seed = 1; seed <= 6; ++seed) {
