@@ -194,8 +194,9 @@ bool Recovery::recover_subsegment(int segment, std::size_t index) {
 void Recovery::count_missing_segments() {
   segment_missing_.assign(chains_.size(), 0);
   for (std::size_t s = 0; s < chains_.size(); ++s) {
+    // subsegment_present caches the find, so recover_segments does not search again.
+    if (subsegment_present(static_cast<int>(s), 0)) continue;
     const VertexId a = chains_[s].front(), b = chains_[s].back();
-    if (mesh_.find_edge(a, b)) continue;
     ++stats_.segments_missing;
     const bool cospherical = cospherical_around(mesh_, a, b);
     segment_missing_[s] = cospherical ? 1 : 2;
